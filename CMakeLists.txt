@@ -1,0 +1,64 @@
+# asip: adaptive surface inspection planning for UAVs in partially known indoor spaces.
+cmake_minimum_required(VERSION 3.25)
+project(asip VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(ASIP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(ASIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# One static library per layer, each linking only the layers below it:
+# geometry < world < sensing < global < eval < io < apps.
+function(asip_layer name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(asip_${name} STATIC ${srcs})
+  target_include_directories(asip_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(asip_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(asip_${name} PUBLIC ${ARGN})
+endfunction()
+
+asip_layer(geometry Eigen3::Eigen fmt::fmt)
+asip_layer(world asip_geometry nlohmann_json::nlohmann_json)
+asip_layer(sensing asip_world)
+asip_layer(global asip_sensing)
+asip_layer(eval asip_global)
+asip_layer(io asip_eval)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
+add_executable(asip ${app_srcs})
+target_compile_options(asip PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(asip PRIVATE asip_io CLI11::CLI11)
+
+option(ASIP_BUILD_TESTS "Build the test suite" ON)
+if(ASIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(ASIP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+if(ASIP_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
