@@ -1,0 +1,36 @@
+// Basic value types shared by every layer: 2D/3D points and vectors in metres (world frame,
+// z up, yaw measured from +x toward +y), and small angle helpers.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace asip {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+using Polyline2 = std::vector<Vec2>;
+
+constexpr double kPi = std::numbers::pi;
+
+inline double DegToRad(double deg) { return deg * kPi / 180.0; }
+inline double RadToDeg(double rad) { return rad * 180.0 / kPi; }
+
+/// Wraps an angle to [-pi, pi].
+inline double WrapAngle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+/// z component of the 2D cross product a x b.
+inline double Cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Left-hand perpendicular (rotation by +90 degrees).
+inline Vec2 Perp(const Vec2& v) { return {-v.y(), v.x()}; }
+
+inline Vec2 Xy(const Vec3& p) { return {p.x(), p.y()}; }
+
+}  // namespace asip
