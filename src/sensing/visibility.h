@@ -1,0 +1,44 @@
+// Which target cells a camera pose sees in a given world (SPEC section 4 "seen"): frustum,
+// range and incidence per cell, occlusion by walls once per cell column and by boxes per cell.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/occlusion_index.h"
+#include "sensing/camera.h"
+#include "world/target_surface.h"
+
+namespace asip {
+
+class VisibilityEvaluator {
+ public:
+  /// Keeps references to surface and occluders: both must outlive the evaluator.
+  VisibilityEvaluator(const TargetSurface& surface, const OcclusionIndex& occluders,
+                      const CameraModel& camera);
+
+  /// Appends to out the index of every cell seen from pose (ascending within a column).
+  void SeenCells(const CameraPose& pose, std::vector<uint32_t>* out) const;
+  /// Sets seen[i] = 1 for every cell seen from pose; seen has surface.cell_count() entries.
+  void MarkSeen(const CameraPose& pose, std::vector<uint8_t>* seen) const;
+  /// Area (m^2) of the cells seen from pose.
+  double SeenArea(const CameraPose& pose) const;
+
+  const TargetSurface& surface() const { return surface_; }
+  const CameraModel& camera() const { return camera_; }
+
+ private:
+  template <typename Emit>
+  void ForEachSeen(const CameraPose& pose, Emit&& emit) const;
+  const TargetSurface& surface_;
+  const OcclusionIndex& occluders_;
+  CameraModel camera_;
+  CameraFrustum frustum_;
+  // Column buckets on a square grid for the range query.
+  Vec2 origin_ = Vec2::Zero();
+  double bucket_m_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> buckets_;
+};
+
+}  // namespace asip
