@@ -1,0 +1,54 @@
+// asip demo: the main job end to end on the bundled default scene (a config-5 benchmark
+// scene with hidden obstacles), writing its files to --out and printing a summary.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "eval/evaluate.h"
+#include "io/figure.h"
+#include "io/scene_json.h"
+#include "world/generator.h"
+
+namespace asip::cli {
+
+void AddDemo(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "demo", "Run the main job on the bundled default scene and write its files to --out");
+  auto out = std::make_shared<std::string>("out/demo");
+  cmd->add_option("--out", *out, "Output folder")->capture_default_str();
+  cmd->callback([out] {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::filesystem::create_directories(*out);
+    GeneratorOptions g;  // the bundled default: config 5, seed 1, with hidden obstacles
+    g.config = 5;
+    g.seed = 1;
+    g.obstacles = 5;
+    const Scene scene = GenerateScene(g);
+    const std::string scene_path = *out + "/scene.json";
+    SaveScene(scene, scene_path);
+    const EvalOptions eval;
+    const CoverageMap map = ComputeCoverage(scene, {}, false, eval);
+    const std::string fig = *out + "/scene.svg";
+    WriteFigure(fig, scene, nullptr, eval, "asip demo: default scene (config 5, seed 1)");
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << fmt::format(
+        "asip demo\n"
+        "  scene         {} (config 5, seed 1)\n"
+        "  components    {}\n"
+        "  obstacles     {} (hidden from the planner)\n"
+        "  target faces  {}\n"
+        "  target cells  {} of {:.2f} m, {:.1f} m^2\n"
+        "  figure        {}\n"
+        "  time          {:.2f} s\n"
+        "(the global planner and the closed-loop flight join the demo as they land)\n",
+        scene_path, scene.walls.size(), scene.obstacles.size(), map.surface.faces.size(),
+        map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, fig, secs);
+  });
+}
+
+}  // namespace asip::cli

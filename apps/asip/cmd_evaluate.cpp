@@ -1,0 +1,50 @@
+// asip evaluate: the metrics of SPEC section 4 recomputed for a plan or a run.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "eval/evaluate.h"
+#include "io/json_util.h"
+#include "io/metrics_report.h"
+#include "io/plan_json.h"
+#include "io/scene_json.h"
+
+namespace asip::cli {
+
+void AddEvaluate(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "evaluate", "Recompute coverage, length and |dyaw| of a plan or run (SPEC section 4)");
+  struct Args {
+    std::string scene, input, config;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
+  cmd->add_option("PLAN_OR_RUN", a->input, "Plan (asip-plan/1) or run (asip-run/1) file")
+      ->required();
+  cmd->add_option("--config", a->config,
+                  "JSON file of settings (camera, cell_size_m, camera_rate_hz) used where the "
+                  "plan or run does not record them");
+  cmd->add_flag("--json", a->json, "Print the metrics as JSON");
+  cmd->callback([a] {
+    const Scene scene = LoadScene(a->scene);
+    const PlanOrRun input = LoadPlanOrRun(a->input);
+    EvalOptions base = LoadEvalConfig(a->config);
+    std::string text;
+    if (const Plan* plan = std::get_if<Plan>(&input)) {
+      const EvalOptions o = EvalOptionsFromFile(plan->settings, base, a->input);
+      const PlanMetrics m = EvaluatePlan(scene, *plan, o);
+      text = a->json ? DumpPretty(PlanMetricsToJson(m)) : FormatPlanMetrics(m);
+    } else {
+      const Run& run = std::get<Run>(input);
+      const EvalOptions o = EvalOptionsFromFile(run.settings, base, a->input);
+      const RunMetrics m = EvaluateRun(scene, run, o);
+      text = a->json ? DumpPretty(RunMetricsToJson(m)) : FormatRunMetrics(m);
+    }
+    std::cout << text;
+  });
+}
+
+}  // namespace asip::cli

@@ -1,0 +1,42 @@
+// asip render: a top-view figure of a scene, optionally with a plan or run on it.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "io/figure.h"
+#include "io/metrics_report.h"
+#include "io/scene_json.h"
+
+namespace asip::cli {
+
+void AddRender(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Draw a scene, with a plan or run on it, as SVG");
+  struct Args {
+    std::string scene, input, out, title;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
+  cmd->add_option("PLAN_OR_RUN", a->input, "Plan or run file to draw on the scene");
+  cmd->add_option("--out", a->out, "Output figure (.svg)")->required();
+  cmd->add_option("--title", a->title, "Caption (default: the input file names)");
+  cmd->callback([a] {
+    const Scene scene = LoadScene(a->scene);
+    std::string title = a->title;
+    if (title.empty()) {
+      title = std::filesystem::path(a->scene).filename().string();
+      if (!a->input.empty()) title += " + " + std::filesystem::path(a->input).filename().string();
+    }
+    if (a->input.empty()) {
+      WriteFigure(a->out, scene, nullptr, {}, title);
+    } else {
+      const PlanOrRun input = LoadPlanOrRun(a->input);
+      const auto& settings = std::holds_alternative<Plan>(input) ? std::get<Plan>(input).settings
+                                                                 : std::get<Run>(input).settings;
+      WriteFigure(a->out, scene, &input, EvalOptionsFromFile(settings, {}, a->input), title);
+    }
+    std::cout << "wrote " << a->out << "\n";
+  });
+}
+
+}  // namespace asip::cli

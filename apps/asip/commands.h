@@ -1,0 +1,14 @@
+// The subcommands of the asip command-line program. Each Add* registers one subcommand on the
+// app; the callback does the work through library calls and throws on bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace asip::cli {
+
+void AddGenerate(CLI::App& app);
+void AddEvaluate(CLI::App& app);
+void AddRender(CLI::App& app);
+void AddDemo(CLI::App& app);
+
+}  // namespace asip::cli

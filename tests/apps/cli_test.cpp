@@ -1,0 +1,175 @@
+// The asip program as a user meets it: exit statuses, one-line errors, no half-written
+// outputs, byte-identical generation, and evaluate / render / demo on small hand-made files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("asip_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result Run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(ASIP_BIN) + " " + args + " >" + out.string() + " 2>" +
+                            err.string() + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    return r;
+  }
+  std::string P(const std::string& name) const { return (dir_ / name).string(); }
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+  }
+  // Checks the SPEC's error behaviour: status 2, exactly one line on stderr, with `text`.
+  void ExpectError(const Result& r, const std::string& text) const {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
+  }
+  fs::path dir_;
+};
+
+const char* kRoom = R"({"format": "asip-scene/1", "wall_height": 2.0,
+  "boundary": [[0,0],[4,0],[4,4],[0,4]]})";
+const char* kPlan = R"({"format": "asip-plan/1",
+  "viewpoints": [{"p": [2, 2, 1], "yaw": 0.0}]})";
+
+TEST_F(Cli, GenerateIsByteIdenticalAndHasFifteenComponents) {
+  ASSERT_EQ(Run("generate --config 5 --seed 3 --out " + P("a.json")).status, 0);
+  ASSERT_EQ(Run("generate --config 5 --seed 3 --out " + P("b.json")).status, 0);
+  EXPECT_EQ(Slurp(P("a.json")), Slurp(P("b.json")));
+  const auto j = nlohmann::json::parse(Slurp(P("a.json")));
+  EXPECT_EQ(j["format"], "asip-scene/1");
+  EXPECT_EQ(j["walls"].size(), 15u);
+  ASSERT_EQ(Run("generate --config 5 --seed 4 --out " + P("c.json")).status, 0);
+  EXPECT_NE(Slurp(P("a.json")), Slurp(P("c.json")));
+}
+
+TEST_F(Cli, EvaluateAHandMadePlan) {
+  Write("room.json", kRoom);
+  Write("plan.json", kPlan);
+  const Result r = Run("evaluate " + P("room.json") + " " + P("plan.json") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["coverage"].get<double>(), 0.2375, 1e-9);
+  EXPECT_DOUBLE_EQ(j["length_m"].get<double>(), 0.0);
+  const Result text = Run("evaluate " + P("room.json") + " " + P("plan.json"));
+  EXPECT_NE(text.out.find("coverage            23.75 %"), std::string::npos) << text.out;
+}
+
+TEST_F(Cli, EvaluateHonoursTheConfigCamera) {
+  Write("room.json", kRoom);
+  Write("plan.json", kPlan);
+  // A 45-degree camera sees 2 * 2 tan(22.5 deg) = 1.657 m: 16 columns of 0.1 m, 3.2 of 32 m^2.
+  Write("cam.json", R"({"camera": {"hfov_deg": 45.0}})");
+  const Result r = Run("evaluate " + P("room.json") + " " + P("plan.json") + " --json --config " +
+                       P("cam.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["coverage"].get<double>(), 16 * 0.2 / 32, 1e-9);
+}
+
+TEST_F(Cli, BadScenesGiveOneLineAndStatusTwo) {
+  Write("plan.json", kPlan);
+  Write("empty.json", "");
+  ExpectError(Run("evaluate " + P("empty.json") + " " + P("plan.json")), "empty.json: empty file");
+  Write("bad.json", R"({"format": "asip-scene/1", "boundary": [[0,0],[4,0],[4,4],[0,4]],
+    "walls": [{"points": [[1,1],[2,1]], "thickness": -1}]})");
+  ExpectError(Run("evaluate " + P("bad.json") + " " + P("plan.json")),
+              "bad.json: walls[0].thickness: negative thickness -1");
+  ExpectError(Run("render " + P("bad.json") + " --out " + P("x.svg")), "negative thickness");
+  EXPECT_FALSE(fs::exists(P("x.svg")));
+  ExpectError(Run("evaluate " + P("missing.json") + " " + P("plan.json")), "missing.json: no such file");
+  ExpectError(Run("evaluate " + dir_.string() + " " + P("plan.json")), "is a directory");
+}
+
+TEST_F(Cli, BadPlansGiveOneLineAndStatusTwo) {
+  Write("room.json", kRoom);
+  Write("p1.json", R"({"format": "asip-plan/1", "viewpoints": [{"p": [2, 2], "yaw": 0}]})");
+  ExpectError(Run("evaluate " + P("room.json") + " " + P("p1.json")),
+              "p1.json: viewpoints[0].p: expected [x, y, z]");
+  Write("p2.json", R"({"format": "asip-plan/1", "viewpoints": [{"p": [2, 2, 1]}]})");
+  ExpectError(Run("evaluate " + P("room.json") + " " + P("p2.json")),
+              "p2.json: viewpoints[0].yaw: missing required key");
+  Write("r1.json", R"({"format": "asip-run/1", "trajectory": [{"t": 1, "p": [2,2,1], "yaw": 0},
+    {"t": 0.5, "p": [2,2,1], "yaw": 0}]})");
+  ExpectError(Run("evaluate " + P("room.json") + " " + P("r1.json")),
+              "r1.json: trajectory[1].t: time goes backwards");
+  Write("p3.json", R"({"format": "asip-plan/1", "settings": {"camera": {"hfov_deg": 500}},
+    "viewpoints": []})");
+  ExpectError(Run("evaluate " + P("room.json") + " " + P("p3.json")),
+              "p3.json: settings.camera.hfov_deg: 500 is outside [0.001, 179]");
+}
+
+TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {
+  ExpectError(Run("generate --config 7 --seed 1 --out " + P("g.json")), "--config: 7 is not one of 1..5");
+  EXPECT_FALSE(fs::exists(P("g.json")));
+  ExpectError(Run("generate --config 5 --bogus --out " + P("g.json")), "--bogus");
+  ExpectError(Run("generate --config five --out " + P("g.json")), "five");
+  ExpectError(Run("generate --config 1 --out " + P("no/such/dir/g.json")), "does not exist");
+  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, evaluate, render, demo)");
+  ExpectError(Run(""), "subcommand is required");
+  Write("room.json", kRoom);
+  ExpectError(Run("render " + P("room.json") + " --out " + P("x.pdf")),
+              "unsupported figure format '.pdf'");
+  EXPECT_FALSE(fs::exists(P("x.pdf")));
+}
+
+TEST_F(Cli, HelpExitsZero) {
+  const Result r = Run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("generate"), std::string::npos);
+  EXPECT_EQ(Run("evaluate --help").status, 0);
+}
+
+TEST_F(Cli, RenderDrawsAPlanWithLegendAndScale) {
+  Write("room.json", kRoom);
+  Write("plan.json", kPlan);
+  const Result r = Run("render " + P("room.json") + " " + P("plan.json") + " --out " + P("f.svg"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = Slurp(P("f.svg"));
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  for (const char* s : {"target face, seen", "target face, unseen", "viewpoint and yaw",
+                        "x [m]", "y [m]", "coverage 23.75 %", " m</text>", "</svg>"}) {
+    EXPECT_NE(svg.find(s), std::string::npos) << s;
+  }
+}
+
+TEST_F(Cli, DemoWritesItsFiles) {
+  const Result r = Run("demo --out " + P("demo"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("asip demo"), std::string::npos);
+  EXPECT_TRUE(fs::exists(P("demo/scene.json")));
+  EXPECT_TRUE(fs::exists(P("demo/scene.svg")));
+}
+
+}  // namespace
