@@ -1,0 +1,97 @@
+// Internals shared by the TSP solver's source files: the cost view with the open-path dummy node,
+// candidate lists, the random source and the two iterated local searches. Not a public API.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "global/tsp.h"
+
+namespace asip::tsp_internal {
+
+/// The costs the local search sees: the instance, plus for an open path one dummy node (index n)
+/// that closes the path. Symmetric: dummy-start costs 0, dummy-other costs `big`, so every tour
+/// pays `big` once and the rest is the path. Asymmetric: dummy->start 0, dummy->other `big`,
+/// x->dummy 0.
+class CostView {
+ public:
+  CostView(const TspInstance& instance, bool open_path, int start);
+
+  int size() const { return n_; }
+  int real_size() const { return n_real_; }
+  bool symmetric() const { return instance_->symmetric(); }
+  bool has_dummy() const { return n_ != n_real_; }
+  int start() const { return start_; }
+  const TspInstance& instance() const { return *instance_; }
+  /// Tolerance for "strictly shorter" [cost units].
+  double eps() const { return eps_; }
+
+  double operator()(int i, int j) const {
+    if (i >= n_real_ || j >= n_real_) return DummyCost(i, j);
+    return instance_->Cost(i, j);
+  }
+
+ private:
+  double DummyCost(int i, int j) const;
+
+  const TspInstance* instance_;
+  int n_real_;
+  int n_;
+  int start_;
+  double big_ = 0.0;
+  double eps_ = 1e-9;
+};
+
+/// Candidate lists: out[i] holds nodes j with small cost(i, j), by increasing cost.
+struct Candidates {
+  std::vector<std::vector<int>> out;
+};
+Candidates BuildCandidates(const CostView& cost, const TspOptions& opts);
+
+/// xorshift-style generator with a fixed, platform-independent sequence.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : s_(seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull) {}
+  uint64_t Next() {
+    s_ += 0x9E3779B97F4A7C15ull;
+    uint64_t z = s_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  /// Uniform integer in [0, n).
+  int Uniform(int n) { return static_cast<int>(Next() % static_cast<uint64_t>(n)); }
+
+ private:
+  uint64_t s_;
+};
+
+/// Stopping rules of one iterated local search.
+struct SearchLimits {
+  std::chrono::steady_clock::time_point deadline;
+  bool has_deadline = false;
+  int64_t max_iterations = -1;
+  int64_t max_stall_iterations = -1;
+  bool Expired() const { return has_deadline && std::chrono::steady_clock::now() >= deadline; }
+};
+
+struct SearchStats {
+  int64_t iterations = 0;
+  TspStatus status = TspStatus::kIterationLimit;
+};
+
+/// Improves the closed tour `order` (a permutation of 0..cost.size()-1) in place; symmetric costs.
+SearchStats IteratedSymmetricSearch(const CostView& cost, const Candidates& cand,
+                                    const TspOptions& opts, const SearchLimits& limits,
+                                    std::vector<int>& order);
+
+/// The same for asymmetric costs: moves that keep every segment's direction.
+SearchStats IteratedAsymmetricSearch(const CostView& cost, const Candidates& cand,
+                                     const TspOptions& opts, const SearchLimits& limits,
+                                     std::vector<int>& order);
+
+/// Cost of the closed tour `order` under `cost`.
+double ClosedLength(const CostView& cost, const std::vector<int>& order);
+
+}  // namespace asip::tsp_internal
