@@ -10,5 +10,7 @@ void AddGenerate(CLI::App& app);
 void AddEvaluate(CLI::App& app);
 void AddRender(CLI::App& app);
 void AddDemo(CLI::App& app);
+void AddPlan(CLI::App& app);
+void AddBench(CLI::App& app);
 
 }  // namespace asip::cli

@@ -12,8 +12,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "asip 0.1.0");
   asip::cli::AddGenerate(app);
+  asip::cli::AddPlan(app);
   asip::cli::AddEvaluate(app);
   asip::cli::AddRender(app);
+  asip::cli::AddBench(app);
   asip::cli::AddDemo(app);
   std::string names;
   bool known = false;

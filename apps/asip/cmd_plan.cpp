@@ -1,0 +1,41 @@
+// asip plan: the global plan of a scene's reference map (SPEC section 3, asip-plan/1).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "global/planner.h"
+#include "io/plan_json.h"
+#include "io/plan_options_json.h"
+#include "io/scene_json.h"
+
+namespace asip::cli {
+
+void AddPlan(CLI::App& app) {
+  auto* cmd = app.add_subcommand("plan", "Global inspection plan of a scene (ignores its obstacles)");
+  struct Args {
+    std::string scene, out, config, method = "asip";
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
+  cmd->add_option("--out", a->out, "Output plan file (asip-plan/1)")->required();
+  cmd->add_option("--method", a->method, "Planning method: asip, flat")->capture_default_str();
+  cmd->add_option("--config", a->config,
+                  "JSON file of options (keys as in a plan's settings: camera, cell_size_m, uav, "
+                  "asip.viewpoints.standoff_m, ...)");
+  cmd->callback([a] {
+    const Scene scene = LoadScene(a->scene);
+    const Plan plan = PlanScene(scene, a->method, LoadPlanOptions(a->config));
+    SavePlan(plan, a->out);
+    const auto& m = plan.metrics;
+    std::cout << fmt::format(
+        "wrote {}: {} viewpoints in {} clusters, coverage {:.2f} %, length {:.1f} m, "
+        "mean |dyaw| {:.3f} rad, {:.3f} s\n",
+        a->out, m["n_viewpoints"].get<int>(), plan.clusters.size(),
+        100 * m["coverage"].get<double>(), m["length_m"].get<double>(),
+        m["mean_abs_dyaw_rad"].get<double>(), m["plan_time_s"].get<double>());
+  });
+}
+
+}  // namespace asip::cli

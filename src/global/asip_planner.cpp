@@ -1,0 +1,288 @@
+// The ASIP global planner (see asip_planner.h).
+#include "global/asip_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+namespace asip {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Candidate {
+  Viewpoint vp;
+  std::vector<uint32_t> seen;
+};
+
+// Segment of every target column.
+std::vector<int> SegmentOfColumn(const std::vector<SurfaceSegment>& segs, size_t ncols) {
+  std::vector<int> out(ncols, -1);
+  for (const SurfaceSegment& s : segs) {
+    for (int c : s.columns) out[c] = s.id;
+  }
+  return out;
+}
+
+// Viewpoints aimed at cells that no viewpoint sees yet, chosen greedily by new area.
+std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<int>& seg_of_col,
+                                const AsipOptions& o, std::vector<uint32_t>* count) {
+  const TargetSurface& ts = ctx.surface();
+  const int rows = ts.rows();
+  const double clearance = o.viewpoints.uav_radius_m + o.viewpoints.margin_m;
+  const double z_lo = std::min(o.viewpoints.min_z_m, 0.5 * ts.wall_height);
+  const double z_hi = std::max(z_lo, ts.wall_height - o.viewpoints.ceiling_margin_m);
+  std::vector<Candidate> pool;
+  std::vector<int> last_col_used(ts.columns.size(), 0);
+  for (size_t c = 0; c < ts.columns.size(); ++c) {
+    // One candidate family per run of 3 columns with an unseen cell, at its lowest such row.
+    int row = -1;
+    for (int r = 0; r < rows && row < 0; ++r) {
+      if ((*count)[c * rows + r] == 0) row = r;
+    }
+    if (row < 0 || c % 3 != 0) {
+      if (row < 0 || (c > 0 && last_col_used[c - 1])) continue;
+    }
+    last_col_used[c] = 1;
+    const Vec2 n = ts.faces[ts.columns[c].face].normal;
+    for (double d : {0.8, 1.3, 1.9}) {
+      const Vec2 xy = ts.columns[c].xy + d * n;
+      if (ctx.solids().InsideSolid(xy) || ctx.solids().Clearance(xy) < clearance) continue;
+      for (double dyaw : {0.0, -0.4, 0.4}) {
+        for (double z : {ts.row_z[row], 0.5 * (z_lo + z_hi)}) {
+          Candidate cand;
+          cand.vp.segment = seg_of_col[c];
+          cand.vp.p = Vec3(xy.x(), xy.y(), std::clamp(z, z_lo, z_hi));
+          cand.vp.yaw = WrapAngle(std::atan2(-n.y(), -n.x()) + dyaw);
+          ctx.visibility().SeenCells({cand.vp.p, cand.vp.yaw}, &cand.seen);
+          pool.push_back(std::move(cand));
+        }
+      }
+    }
+  }
+  // Lazy greedy on new area.
+  auto gain = [&](const Candidate& k) {
+    double a = 0.0;
+    for (uint32_t cell : k.seen) {
+      if ((*count)[cell] == 0) a += ts.CellArea(cell);
+    }
+    return a;
+  };
+  std::vector<double> bound(pool.size());
+  for (size_t i = 0; i < pool.size(); ++i) bound[i] = gain(pool[i]);
+  std::vector<Candidate> chosen;
+  while (static_cast<int>(chosen.size()) < o.max_gap_viewpoints) {
+    size_t best = pool.size();
+    double best_gain = o.gap_min_gain_m2;
+    for (size_t i = 0; i < pool.size(); ++i) {
+      if (bound[i] <= best_gain) continue;
+      bound[i] = gain(pool[i]);  // refresh the stale upper bound
+      if (bound[i] > best_gain) {
+        best_gain = bound[i];
+        best = i;
+      }
+    }
+    if (best == pool.size()) break;
+    for (uint32_t cell : pool[best].seen) ++(*count)[cell];
+    chosen.push_back(pool[best]);
+    bound[best] = 0.0;
+  }
+  return chosen;
+}
+
+// Column index of each viewpoint along its segment: the rank of its distinct position.
+std::vector<int> ColumnIndices(const std::vector<Candidate>& vps,
+                               const std::vector<SurfaceSegment>& segs) {
+  std::map<int, std::vector<double>> along;
+  auto pos = [&](const Candidate& c) {
+    const SurfaceSegment& s = segs[c.vp.segment];
+    return std::round((Xy(c.vp.p) - s.a).dot(s.dir) / 0.05);
+  };
+  for (const Candidate& c : vps) along[c.vp.segment].push_back(pos(c));
+  for (auto& [seg, v] : along) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  std::vector<int> out;
+  for (const Candidate& c : vps) {
+    const auto& v = along[c.vp.segment];
+    out.push_back(static_cast<int>(std::lower_bound(v.begin(), v.end(), pos(c)) - v.begin()));
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json AsipOptionsToJson(const AsipOptions& o) {
+  const auto& s = o.segmentation;
+  const auto& v = o.viewpoints;
+  return {{"segmentation",
+           {{"smoothness_deg", s.smoothness_deg},
+            {"curvature_max_per_m", s.curvature_max_per_m},
+            {"neighbour_factor", s.neighbour_factor}}},
+          {"viewpoints",
+           {{"standoff_m", v.standoff_m},
+            {"min_standoff_m", v.min_standoff_m},
+            {"overlap", v.overlap},
+            {"min_z_m", v.min_z_m},
+            {"ceiling_margin_m", v.ceiling_margin_m},
+            {"margin_m", v.margin_m}}},
+          {"clusters", {{"tau_initial", o.clusters.tau_initial}, {"tau_max", o.clusters.tau_max}}},
+          {"clustering", o.clustering},
+          {"fill_gaps", o.fill_gaps},
+          {"gap_min_gain_m2", o.gap_min_gain_m2},
+          {"prune_redundant", o.prune_redundant},
+          {"prune_max_unique_m2", o.prune_max_unique_m2},
+          {"yaw_weight_m_per_rad", o.yaw_weight_m_per_rad},
+          {"tsp_iterations", o.tsp_iterations},
+          {"seed", o.seed}};
+}
+
+Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
+  const TargetSurface& ts = ctx.surface();
+  const std::vector<SurfaceSegment> segs = SegmentSurface(ts, o.segmentation);
+  const ViewpointSet pattern = GenerateViewpoints(segs, ctx.solids(), ts.wall_height,
+                                                  ctx.options().camera, o.viewpoints);
+  std::vector<Candidate> vps;
+  for (const SegmentViewpoint& sv : pattern.viewpoints) {
+    Candidate c;
+    c.vp.segment = sv.segment;
+    c.vp.p = sv.p;
+    c.vp.yaw = sv.yaw;
+    ctx.visibility().SeenCells({sv.p, sv.yaw}, &c.seen);
+    vps.push_back(std::move(c));
+  }
+  std::vector<uint32_t> count(ts.cell_count(), 0);
+  for (const Candidate& c : vps) {
+    for (uint32_t cell : c.seen) ++count[cell];
+  }
+  auto covered = [&] {
+    double a = 0.0;
+    for (size_t i = 0; i < count.size(); ++i) a += count[i] ? ts.CellArea(i) : 0.0;
+    return a / ts.TotalArea();
+  };
+  const double pattern_coverage = covered();
+  int gap_added = 0, pruned = 0;
+  if (o.fill_gaps) {
+    std::vector<Candidate> gaps = FillGaps(ctx, SegmentOfColumn(segs, ts.columns.size()), o, &count);
+    gap_added = static_cast<int>(gaps.size());
+    for (auto& g : gaps) vps.push_back(std::move(g));
+  }
+  if (o.prune_redundant) {
+    // Least useful first: viewpoints whose cells are (almost) all seen by others go.
+    std::vector<size_t> order(vps.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return vps[a].seen.size() < vps[b].seen.size(); });
+    std::vector<char> keep(vps.size(), 1);
+    for (size_t i : order) {
+      double unique = 0.0;
+      for (uint32_t cell : vps[i].seen) unique += count[cell] == 1 ? ts.CellArea(cell) : 0.0;
+      if (unique <= o.prune_max_unique_m2) {
+        keep[i] = 0;
+        ++pruned;
+        for (uint32_t cell : vps[i].seen) --count[cell];
+      }
+    }
+    std::vector<Candidate> kept;
+    for (size_t i = 0; i < vps.size(); ++i) {
+      if (keep[i]) kept.push_back(std::move(vps[i]));
+    }
+    vps = std::move(kept);
+  }
+
+  // Reachability from the start; unreachable viewpoints are listed, not flown.
+  PlanDraft draft;
+  std::vector<Vec3> pts = {ctx.start()};
+  for (const Candidate& c : vps) pts.push_back(c.vp.p);
+  std::vector<double> dist = ctx.travel().DistanceMatrix(pts);
+  std::vector<int> reachable;
+  for (size_t i = 0; i < vps.size(); ++i) {
+    if (dist[i + 1] < kInf) {
+      reachable.push_back(static_cast<int>(i));
+    } else {
+      draft.unreachable.push_back({vps[i].vp.p, vps[i].vp.yaw, "no collision-free path from the start"});
+    }
+  }
+  // Costs among start (node 0) and reachable viewpoints (node k + 1).
+  const int n = static_cast<int>(reachable.size()) + 1;
+  const int full = static_cast<int>(pts.size());
+  auto node_pt = [&](int k) { return k == 0 ? 0 : reachable[k - 1] + 1; };
+  auto yaw_of = [&](int k) { return k == 0 ? 0.0 : vps[reachable[k - 1]].vp.yaw; };
+  std::vector<double> cost(static_cast<size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      double c = dist[static_cast<size_t>(node_pt(i)) * full + node_pt(j)];
+      if (i > 0 && j > 0) c += o.yaw_weight_m_per_rad * std::abs(WrapAngle(yaw_of(j) - yaw_of(i)));
+      cost[static_cast<size_t>(i) * n + j] = std::isfinite(c) ? c : 1e6;
+    }
+  }
+  const TspInstance inst = TspInstance::FromMatrix(n, cost);
+  TspOptions topt;
+  topt.open_path = true;
+  topt.start_node = 0;
+  topt.seed = o.seed;
+  topt.time_limit_s = o.tsp_time_limit_s;
+  topt.max_iterations = o.tsp_iterations >= 0 ? o.tsp_iterations
+                                              : std::max<int64_t>(o.tsp_min_iterations, 20 * n);
+  const TspResult tour = SolveTsp(inst, topt);
+  std::vector<int> order(tour.tour.begin() + 1, tour.tour.end());  // nodes 1..n-1
+
+  std::vector<int> segment_of(n, -1);
+  for (int k = 1; k < n; ++k) segment_of[k] = vps[reachable[k - 1]].vp.segment;
+  std::vector<Cluster> clusters = Remap(order, segment_of);
+  if (o.clustering) {
+    std::vector<Candidate> rvps;
+    for (int r : reachable) rvps.push_back(vps[r]);
+    const std::vector<int> cols_r = ColumnIndices(rvps, segs);
+    std::vector<int> column_of(n, 0);
+    for (int k = 1; k < n; ++k) column_of[k] = cols_r[k - 1];
+    auto d = [&](int a, int b) { return cost[static_cast<size_t>(a) * n + b]; };
+    clusters = MergeOutliers(clusters, o.clusters, column_of, d);
+    clusters = LocalReorder(clusters, [&](int entry, const std::vector<int>& members) {
+      if (members.size() <= 1) return members;
+      const int m = static_cast<int>(members.size()) + 1;
+      std::vector<int> ids = {entry < 0 ? 0 : entry};
+      ids.insert(ids.end(), members.begin(), members.end());
+      std::vector<double> sub(static_cast<size_t>(m) * m, 0.0);
+      for (int i = 0; i < m; ++i) {
+        for (int j = 0; j < m; ++j) sub[static_cast<size_t>(i) * m + j] = d(ids[i], ids[j]);
+      }
+      TspOptions lo = topt;
+      lo.max_iterations = std::max<int64_t>(50, 10 * m);
+      // Keep the TSP's own order when the reorder does not beat it.
+      const TspInstance sub_inst = TspInstance::FromMatrix(m, sub);
+      std::vector<int> initial(m);
+      std::iota(initial.begin(), initial.end(), 0);
+      const TspResult r = ImproveTour(sub_inst, initial, lo);
+      std::vector<int> out;
+      for (size_t k = 1; k < r.tour.size(); ++k) out.push_back(ids[r.tour[k]]);
+      return out;
+    });
+  }
+  for (size_t ci = 0; ci < clusters.size(); ++ci) {
+    for (int k : clusters[ci].members) {
+      Viewpoint v = vps[reachable[k - 1]].vp;
+      v.cluster = static_cast<int>(ci);
+      draft.viewpoints.push_back(v);
+    }
+  }
+  for (const SurfaceSegment& s : segs) draft.segments.push_back({s.id, s.normal, s.length_m});
+  draft.method = o.clustering ? "asip" : "flat";
+  draft.settings[draft.method] = AsipOptionsToJson(o);
+  draft.extra_metrics["n_segments"] = static_cast<int>(segs.size());
+  draft.extra_metrics["n_clusters"] = static_cast<int>(clusters.size());
+  draft.extra_metrics["pattern_viewpoints"] = static_cast<int>(pattern.viewpoints.size());
+  draft.extra_metrics["moved_viewpoints"] = pattern.moved;
+  draft.extra_metrics["dropped_viewpoints"] = pattern.dropped;
+  draft.extra_metrics["gap_viewpoints"] = gap_added;
+  draft.extra_metrics["pruned_viewpoints"] = pruned;
+  draft.extra_metrics["pattern_coverage"] = pattern_coverage;
+  draft.extra_metrics["tsp_length_m"] = tour.length;
+  return AssemblePlan(ctx, std::move(draft), t0_s);
+}
+
+}  // namespace asip

@@ -1,0 +1,28 @@
+// Dispatch over the global planning methods (see planner.h).
+#include "global/planner.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace asip {
+
+std::vector<std::string> PlannerMethods() { return {"asip", "flat"}; }
+
+Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options) {
+  const double t0 = SteadySeconds();
+  // The reference map only: a copy without the hidden obstacles.
+  Scene reference = scene;
+  reference.obstacles.clear();
+  if (method == "asip" || method == "flat") {
+    const PlanningContext ctx(reference, options.common);
+    AsipOptions o = options.asip;
+    o.clustering = method == "asip";
+    return PlanAsip(ctx, o, t0);
+  }
+  std::string names;
+  for (const auto& m : PlannerMethods()) names += (names.empty() ? "" : ", ") + m;
+  throw std::invalid_argument(fmt::format("--method: unknown method '{}' (one of: {})", method, names));
+}
+
+}  // namespace asip

@@ -1,0 +1,24 @@
+// One entry point for every global planning method (asip, flat, and the baselines), so that
+// the CLI, the benchmark harness and a ROS node plan the same way.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "global/asip_planner.h"
+
+namespace asip {
+
+struct GlobalPlanOptions {
+  CommonPlanOptions common;  ///< camera, cell size, UAV radius (shared by every method)
+  AsipOptions asip;          ///< the asip method; flat uses it with clustering off
+};
+
+/// The method names PlanScene accepts.
+std::vector<std::string> PlannerMethods();
+
+/// Plans a scene with the named method. The scene's obstacles are ignored by design (the
+/// reference map only). Throws std::invalid_argument for an unknown method.
+Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options);
+
+}  // namespace asip

@@ -1,0 +1,81 @@
+// What every global planning method shares for one scene: the target cells, the reference
+// map's occluders and solids, the camera's visibility of cells, collision-free travel, and
+// the assembly of an ordered viewpoint list into a finished asip-plan/1 value.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "global/travel.h"
+#include "sensing/visibility.h"
+#include "world/occluders.h"
+#include "world/plan.h"
+#include "world/solids.h"
+
+namespace asip {
+
+/// Settings common to all methods (SPEC section 6 defaults).
+struct CommonPlanOptions {
+  CameraModel camera;          ///< inspection camera
+  double cell_size_m = 0.1;    ///< side of the target cells used for coverage, m
+  TravelOptions travel;        ///< UAV radius and clearance of travel paths
+};
+
+class PlanningContext {
+ public:
+  PlanningContext(const Scene& scene, const CommonPlanOptions& options);
+  PlanningContext(const PlanningContext&) = delete;
+  PlanningContext& operator=(const PlanningContext&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  const CommonPlanOptions& options() const { return options_; }
+  const TargetSurface& surface() const { return surface_; }
+  const Solids& solids() const { return solids_; }
+  const VisibilityEvaluator& visibility() const { return *visibility_; }
+  const TravelGraph& travel() const { return travel_; }
+  const Vec3& start() const { return start_; }
+
+  /// Cells seen from each pose, in the reference map.
+  std::vector<std::vector<uint32_t>> SeenSets(const std::vector<CameraPose>& poses) const;
+
+ private:
+  const Scene& scene_;
+  CommonPlanOptions options_;
+  TargetSurface surface_;
+  Solids solids_;
+  OcclusionIndex occlusion_;
+  std::unique_ptr<VisibilityEvaluator> visibility_;
+  TravelGraph travel_;
+  Vec3 start_;
+};
+
+/// A viewpoint the planner could not use, and why.
+struct UnreachableViewpoint {
+  Vec3 p = Vec3::Zero();
+  double yaw = 0.0;
+  std::string reason;
+};
+
+/// Everything a method decided, before assembly.
+struct PlanDraft {
+  std::string method;
+  nlohmann::ordered_json settings = nlohmann::ordered_json::object();
+  std::vector<SegmentInfo> segments;
+  std::vector<Viewpoint> viewpoints;  ///< in visiting order; cluster ids in order of first visit
+  std::vector<UnreachableViewpoint> unreachable;
+  nlohmann::ordered_json extra_metrics = nlohmann::ordered_json::object();
+};
+
+/// Fills clusters from the viewpoints' cluster ids, the collision-free path from the start
+/// through the viewpoints, and metrics (coverage, length_m, mean_abs_dyaw_rad, n_viewpoints,
+/// plan_time_s from t0_s on SteadySeconds() to the end of assembly, unreachable viewpoints)
+/// plus the common settings.
+Plan AssemblePlan(const PlanningContext& context, PlanDraft draft, double t0_s);
+
+/// Seconds on a steady clock, for plan_time_s.
+double SteadySeconds();
+
+nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o);
+
+}  // namespace asip
