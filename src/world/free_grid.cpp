@@ -184,7 +184,9 @@ bool FreeGrid::LineOfSight(const Vec2& a, const Vec2& b) const {
   Cell c = ca;
   const int max_steps = std::abs(cb.ix - ca.ix) + std::abs(cb.iy - ca.iy);
   for (int step = 0; step < max_steps && !(c == cb); ++step) {
-    if (std::abs(tx - ty) <= 1e-12 * std::max(1.0, tx)) {
+    // (Only when the segment moves along both axes: for an axis-aligned one tx or ty is
+    // infinite, and inf - x <= 1e-12 * inf would wrongly hold.)
+    if (sx != 0 && sy != 0 && std::abs(tx - ty) <= 1e-12 * std::max(1.0, tx)) {
       // Through a corner: both side cells must be free.
       if (!IsFree(Cell{c.ix + sx, c.iy}) || !IsFree(Cell{c.ix, c.iy + sy})) return false;
       c.ix += sx;

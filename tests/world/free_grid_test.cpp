@@ -191,3 +191,24 @@ TEST(FreeGrid, BadOptionsThrow) {
 
 }  // namespace
 }  // namespace asip
+
+namespace asip {
+namespace {
+
+// Regression: an axis-aligned segment (infinite step along the other axis) was taken for a
+// corner crossing at every step, counted twice, so only its first half was examined.
+TEST(FreeGrid, AxisAlignedLineOfSightChecksEveryCell) {
+  Scene s;
+  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  s.walls.push_back({{{3, 7}, {7, 7}}, false, 0.2, ""});  // across x = 5 at y = 7
+  s.walls.push_back({{{7, 3}, {7, 6}}, false, 0.2, ""});  // across y = 4.5 at x = 7
+  const FreeGrid g(s);
+  EXPECT_FALSE(g.LineOfSight({5.0, 1.0}, {5.0, 9.0}));    // vertical, wall in its second half
+  EXPECT_FALSE(g.LineOfSight({4.95, 9.0}, {4.95, 1.0}));  // downward, wall in its first half
+  EXPECT_FALSE(g.LineOfSight({1.0, 4.5}, {9.0, 4.5}));    // horizontal, wall in its second half
+  EXPECT_TRUE(g.LineOfSight({1.0, 1.0}, {1.0, 9.0}));     // beside them
+  EXPECT_TRUE(g.LineOfSight({1.0, 8.5}, {9.0, 8.5}));
+}
+
+}  // namespace
+}  // namespace asip
