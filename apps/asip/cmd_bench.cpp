@@ -2,15 +2,102 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "commands.h"
+#include "io/bench_report.h"
 #include "io/json_util.h"
+#include "io/plan_options_json.h"
 #include "io/tsp_bench.h"
 
 namespace asip::cli {
+namespace {
+
+// "1-5", "2,4" or "3" -> the listed configurations.
+std::vector<int> ParseConfigs(const std::string& text) {
+  std::vector<int> out;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    const size_t dash = part.find('-');
+    try {
+      const int lo = std::stoi(part.substr(0, dash));
+      const int hi = dash == std::string::npos ? lo : std::stoi(part.substr(dash + 1));
+      if (lo < 1 || hi > 5 || lo > hi) throw std::out_of_range("range");
+      for (int c = lo; c <= hi; ++c) out.push_back(c);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(
+          fmt::format("--configs: '{}' is not a list of configurations 1-5 (e.g. 1-5 or 2,4)", text));
+    }
+    at = comma + 1;
+  }
+  return out;
+}
+
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    out.push_back(text.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return out;
+}
+
+void AddBenchGlobal(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand(
+      "global", "Every planning method on the same generated scenes (the paper's Table I)");
+  struct Args {
+    std::string configs = "1-5", methods, json, config;
+    int instances = 10;
+    uint64_t seed = 1;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--configs", a->configs, "Configurations, e.g. 1-5 or 2,4")->capture_default_str();
+  cmd->add_option("--instances", a->instances, "Scenes per configuration")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--seed", a->seed, "Instance i uses seed + i")->capture_default_str();
+  cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all)");
+  cmd->add_option("--config", a->config, "JSON planning options for every method");
+  cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
+  cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
+  cmd->callback([a] {
+    GlobalBenchOptions o;
+    o.configs = ParseConfigs(a->configs);
+    o.instances = a->instances;
+    o.seed = a->seed;
+    o.methods = SplitCommas(a->methods);
+    for (const std::string& m : o.methods) {
+      const auto all = PlannerMethods();
+      if (std::find(all.begin(), all.end(), m) == all.end()) {
+        throw std::invalid_argument(fmt::format("--methods: unknown method '{}'", m));
+      }
+    }
+    o.plan = LoadPlanOptions(a->config);
+    const bool quiet = a->quiet;
+    const GlobalBenchReport report =
+        RunGlobalBench(o, [quiet](int done, int total, const GlobalBenchSample& s) {
+          if (quiet) return;
+          std::cerr << fmt::format("[{:>4}/{}] config {} seed {} {:<10} coverage {:6.2f} % "
+                                   "length {:6.1f} m |dyaw| {:.2f} rad {:.2f} s\n",
+                                   done, total, s.config, s.seed, s.method, 100 * s.coverage,
+                                   s.length_m, s.dyaw_rad, s.plan_time_s);
+        });
+    PrintGlobalBenchTable(report, std::cout);
+    if (!a->json.empty()) WriteFileAtomic(a->json, GlobalBenchToJson(report, o).dump(2) + "\n");
+  });
+}
+
+}  // namespace
 
 void AddBench(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Scenario benchmarks (tables on stdout, --json)");
   bench->require_subcommand(1);
+  AddBenchGlobal(*bench);
   {
     auto* cmd = bench->add_subcommand("tsp", "TSP solver against TSPLIB instances in DIR");
     struct Args {

@@ -35,21 +35,18 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
   const double z_lo = std::min(o.viewpoints.min_z_m, 0.5 * ts.wall_height);
   const double z_hi = std::max(z_lo, ts.wall_height - o.viewpoints.ceiling_margin_m);
   std::vector<Candidate> pool;
-  std::vector<int> last_col_used(ts.columns.size(), 0);
+  int with_gap = 0;
   for (size_t c = 0; c < ts.columns.size(); ++c) {
-    // One candidate family per run of 3 columns with an unseen cell, at its lowest such row.
+    // Candidates at every second column that holds an unseen cell, aimed at its lowest one.
     int row = -1;
     for (int r = 0; r < rows && row < 0; ++r) {
       if ((*count)[c * rows + r] == 0) row = r;
     }
-    if (row < 0 || c % 3 != 0) {
-      if (row < 0 || (c > 0 && last_col_used[c - 1])) continue;
-    }
-    last_col_used[c] = 1;
+    if (row < 0 || (with_gap++ % 2) != 0) continue;
     const Vec2 n = ts.faces[ts.columns[c].face].normal;
     for (double d : {0.8, 1.3, 1.9}) {
       const Vec2 xy = ts.columns[c].xy + d * n;
-      if (ctx.solids().InsideSolid(xy) || ctx.solids().Clearance(xy) < clearance) continue;
+      if (!ctx.Usable(xy, clearance)) continue;
       for (double dyaw : {0.0, -0.4, 0.4}) {
         for (double z : {ts.row_z[row], 0.5 * (z_lo + z_hi)}) {
           Candidate cand;
@@ -142,9 +139,20 @@ nlohmann::ordered_json AsipOptionsToJson(const AsipOptions& o) {
 
 Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   const TargetSurface& ts = ctx.surface();
+  nlohmann::ordered_json timing;  // seconds per stage, for users tuning large scenes
+  double t_mark = SteadySeconds();
+  timing["context"] = t_mark - t0_s;
+  auto lap = [&](const char* stage) {
+    const double now = SteadySeconds();
+    timing[stage] = now - t_mark;
+    t_mark = now;
+  };
   const std::vector<SurfaceSegment> segs = SegmentSurface(ts, o.segmentation);
-  const ViewpointSet pattern = GenerateViewpoints(segs, ctx.solids(), ts.wall_height,
-                                                  ctx.options().camera, o.viewpoints);
+  lap("segmentation");
+  const double clearance = o.viewpoints.uav_radius_m + o.viewpoints.margin_m;
+  const PositionCheck usable = [&](const Vec2& xy) { return ctx.Usable(xy, clearance); };
+  const ViewpointSet pattern =
+      GenerateViewpoints(segs, usable, ts.wall_height, ctx.options().camera, o.viewpoints);
   std::vector<Candidate> vps;
   for (const SegmentViewpoint& sv : pattern.viewpoints) {
     Candidate c;
@@ -154,6 +162,7 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     ctx.visibility().SeenCells({sv.p, sv.yaw}, &c.seen);
     vps.push_back(std::move(c));
   }
+  lap("viewpoints");
   std::vector<uint32_t> count(ts.cell_count(), 0);
   for (const Candidate& c : vps) {
     for (uint32_t cell : c.seen) ++count[cell];
@@ -193,6 +202,7 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     vps = std::move(kept);
   }
 
+  lap("gaps_and_pruning");
   // Reachability from the start; unreachable viewpoints are listed, not flown.
   PlanDraft draft;
   std::vector<Vec3> pts = {ctx.start()};
@@ -220,6 +230,7 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
       cost[static_cast<size_t>(i) * n + j] = std::isfinite(c) ? c : 1e6;
     }
   }
+  lap("travel_costs");
   const TspInstance inst = TspInstance::FromMatrix(n, cost);
   TspOptions topt;
   topt.open_path = true;
@@ -231,6 +242,7 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   const TspResult tour = SolveTsp(inst, topt);
   std::vector<int> order(tour.tour.begin() + 1, tour.tour.end());  // nodes 1..n-1
 
+  lap("tsp");
   std::vector<int> segment_of(n, -1);
   for (int k = 1; k < n; ++k) segment_of[k] = vps[reachable[k - 1]].vp.segment;
   std::vector<Cluster> clusters = Remap(order, segment_of);
@@ -270,6 +282,8 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
       draft.viewpoints.push_back(v);
     }
   }
+  lap("clusters");
+  draft.extra_metrics["timing_s"] = timing;
   for (const SurfaceSegment& s : segs) draft.segments.push_back({s.id, s.normal, s.length_m});
   draft.method = o.clustering ? "asip" : "flat";
   draft.settings[draft.method] = AsipOptionsToJson(o);

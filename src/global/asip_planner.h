@@ -21,7 +21,7 @@ struct AsipOptions {
   int max_gap_viewpoints = 400;     ///< cap on gap-filling viewpoints
   bool prune_redundant = true;      ///< drop viewpoints that add (almost) nothing
   double prune_max_unique_m2 = 0.02;  ///< a viewpoint seeing at most this alone is dropped, m^2
-  double yaw_weight_m_per_rad = 0.0;  ///< TSP cost of turning, metres per radian of |dyaw|
+  double yaw_weight_m_per_rad = 1.0;  ///< TSP cost of turning, metres per radian of |dyaw|
   double tsp_time_limit_s = 2.0;    ///< safety budget of the global TSP, s
   int64_t tsp_iterations = -1;      ///< ILS rounds of the global TSP; < 0: 20 per viewpoint
   int64_t tsp_min_iterations = 500; ///< floor of the automatic round count

@@ -16,7 +16,7 @@ struct Cluster {
 
 struct ClusterOptions {
   int tau_initial = 2;  ///< first outlier threshold: clusters smaller than this merge (viewpoints)
-  int tau_max = 4;      ///< last threshold of the tau loop (viewpoints)
+  int tau_max = 3;      ///< last threshold of the tau loop (viewpoints)
 };
 
 /// Consecutive viewpoints of the same segment (segment_of[v]) form one cluster.

@@ -15,6 +15,13 @@ PlanningContext::PlanningContext(const Scene& scene, const CommonPlanOptions& op
       travel_(scene, options.travel),
       start_(StartOf(scene)) {
   visibility_ = std::make_unique<VisibilityEvaluator>(surface_, occlusion_, options.camera);
+  start_region_ = travel_.grid().ComponentOf(Xy(start_));
+}
+
+bool PlanningContext::Usable(const Vec2& xy, double clearance) const {
+  if (solids_.InsideSolid(xy) || solids_.Clearance(xy) < clearance) return false;
+  const int region = travel_.grid().ComponentOf(xy);
+  return region >= 0 && region == start_region_;
 }
 
 std::vector<std::vector<uint32_t>> PlanningContext::SeenSets(

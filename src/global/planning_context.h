@@ -36,6 +36,10 @@ class PlanningContext {
   const TravelGraph& travel() const { return travel_; }
   const Vec3& start() const { return start_; }
 
+  /// Whether a UAV can hover at xy and fly there from the start: at least `clearance` from
+  /// every solid edge, in a free travel-grid cell of the start's region.
+  bool Usable(const Vec2& xy, double clearance) const;
+
   /// Cells seen from each pose, in the reference map.
   std::vector<std::vector<uint32_t>> SeenSets(const std::vector<CameraPose>& poses) const;
 
@@ -48,6 +52,7 @@ class PlanningContext {
   std::unique_ptr<VisibilityEvaluator> visibility_;
   TravelGraph travel_;
   Vec3 start_;
+  int start_region_ = -1;  // travel-grid region of the start
 };
 
 /// A viewpoint the planner could not use, and why.

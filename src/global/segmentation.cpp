@@ -52,14 +52,10 @@ std::vector<SurfaceSegment> SegmentSurface(const TargetSurface& surface,
   const std::vector<std::vector<int>> nb = Neighbours(surface, radius);
   auto normal = [&](int i) -> const Vec2& { return surface.faces[surface.columns[i].face].normal; };
 
-  // Curvature: the largest normal turn to a column within two hops, per metre.
+  // Curvature: the largest normal turn to a neighbouring column, per metre.
   std::vector<double> curvature(n, 0.0);
   for (int i = 0; i < n; ++i) {
     for (int j : nb[i]) {
-      for (int k : nb[j]) {
-        const double d = (surface.columns[k].xy - surface.columns[i].xy).norm();
-        if (k != i && d > 1e-9) curvature[i] = std::max(curvature[i], Angle(normal(i), normal(k)) / d);
-      }
       const double d = (surface.columns[j].xy - surface.columns[i].xy).norm();
       if (d > 1e-9) curvature[i] = std::max(curvature[i], Angle(normal(i), normal(j)) / d);
     }

@@ -13,11 +13,11 @@ struct SegmentationOptions {
   /// its normal is within half of it of the seed's, so every normal stays within it of the
   /// segment's mean.
   double smoothness_deg = 30.0;
-  /// Columns whose curvature (turn of the normal per metre, over a window of two columns each
-  /// side) exceeds this are borders: they join a region but do not grow it (1/m).
+  /// Columns whose curvature (largest turn of the normal to a neighbouring column, per metre)
+  /// exceeds this are borders: they join a region but do not grow it (1/m).
   double curvature_max_per_m = 5.0;
   /// Columns are neighbours when their centres are closer than this times cell_size.
-  double neighbour_factor = 1.6;
+  double neighbour_factor = 1.2;
 };
 
 /// A run of target columns with near-constant normal, ordered along its principal direction.

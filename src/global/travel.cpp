@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <queue>
 
+#include "geometry/polygon.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -20,7 +23,10 @@ FreeGridOptions GridOptions(const TravelOptions& o) {
 }
 
 // Convex corners of the free space: vertices of a solid outline that point into free space,
-// and reflex vertices of the boundary; each pushed out along its bisector by `offset`.
+// and reflex vertices of the boundary. A gentle corner (turn under 30 degrees, as on a
+// polygonised circle) gets one node on its bisector at `offset` from both edge lines; a sharp
+// one three nodes around it (along both edge normals and the bisector), which keeps paths
+// around wall ends close to the true geodesic.
 std::vector<Vec2> CornerCandidates(const Solids& solids, double offset) {
   std::vector<Vec2> out;
   auto ring = [&](const Polyline2& poly, bool solid_inside) {
@@ -35,16 +41,22 @@ std::vector<Vec2> CornerCandidates(const Solids& solids, double offset) {
       // inside is free, it is the reflex (right-turn) vertices that do.
       const bool sticks_out = solid_inside ? turn > 1e-9 : turn < -1e-9;
       if (!sticks_out) continue;
-      // Perp() of an edge of a CCW polygon points to its inside, so the sum of the two points
-      // into the inside along the bisector: away from it for a solid, into it for the
-      // boundary, whose inside is the free space.
-      const Vec2 inward = Perp(e0) + Perp(e1);
-      if (inward.norm() < 1e-9) continue;
-      const Vec2 out_dir = (solid_inside ? -inward : inward).normalized();
-      // Distance to both edge lines equals offset at offset / cos(angle to the edge normal).
-      const Vec2 free_normal = solid_inside ? -Perp(e1) : Perp(e1);
-      const double c = std::max(0.2, out_dir.dot(free_normal));
-      out.push_back(p + out_dir * (offset / c));
+      // Perp() of an edge of a CCW polygon points to its inside; the free side is away from
+      // a solid's inside and toward the boundary's.
+      const double side = solid_inside ? -1.0 : 1.0;
+      const Vec2 n0 = side * Perp(e0), n1 = side * Perp(e1);
+      const Vec2 bisector = (n0 + n1).normalized();
+      const double turn_angle = std::acos(std::clamp(e0.dot(e1), -1.0, 1.0));
+      if (turn_angle < DegToRad(30.0)) {
+        out.push_back(p + bisector * (offset / std::cos(0.5 * turn_angle)));
+      } else {
+        // Nodes at offset / cos(22.5 deg) keep the chords between them `offset` out too
+        // (exact for a right angle, the common case).
+        const double r = offset / std::cos(kPi / 8);
+        out.push_back(p + r * n0);
+        out.push_back(p + r * bisector);
+        out.push_back(p + r * n1);
+      }
     }
   };
   ring(solids.boundary(), false);
@@ -57,7 +69,9 @@ std::vector<Vec2> CornerCandidates(const Solids& solids, double offset) {
 TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
     : options_(options), grid_(scene, GridOptions(options)) {
   const Solids solids(scene);
-  const double offset = options.uav_radius_m + options.margin_m;
+  // Far enough out that the node's grid cell is free (the grid is conservative by up to a
+  // cell's half diagonal).
+  const double offset = options.uav_radius_m + options.margin_m + 0.75 * options.grid_m;
   for (const Vec2& c : CornerCandidates(solids, offset)) {
     if (!grid_.IsFree(c)) continue;
     bool near = false;
@@ -126,9 +140,60 @@ double TravelGraph::Distance2(const Vec2& a, const Vec2& b) const {
   if (!grid_.IsFree(a) || !grid_.IsFree(b)) return kInf;
   if (Visible(a, b)) return (b - a).norm();
   const std::vector<double> da = NodeDistancesFrom(a, nullptr);
+  const std::vector<int> vb = VisibleNodes(b);
   double best = kInf;
-  for (int t : VisibleNodes(b)) best = std::min(best, da[t] + (nodes_[t] - b).norm());
-  return best;
+  for (int t : vb) best = std::min(best, da[t] + (nodes_[t] - b).norm());
+  if (best < kInf) return best;
+  // No corner route: grid distances from the end that sees no corner (as DistanceMatrix).
+  return vb.empty() ? GridDistance(b, a) : GridDistance(a, b);
+}
+
+std::vector<double> TravelGraph::GridField(const Vec2& from) const {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  std::vector<double> dist(static_cast<size_t>(nx) * ny, kInf);
+  const Cell c0 = grid_.CellOf(from);
+  if (!grid_.IsFree(c0)) return dist;
+  using Item = std::pair<double, int64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  const int64_t i0 = static_cast<int64_t>(c0.iy) * nx + c0.ix;
+  dist[i0] = (grid_.CentreOf(c0) - from).norm();
+  heap.push({dist[i0], i0});
+  const double r = grid_.resolution();
+  while (!heap.empty()) {
+    const auto [d, i] = heap.top();
+    heap.pop();
+    if (d > dist[i]) continue;
+    const int x = static_cast<int>(i % nx), y = static_cast<int>(i / nx);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const Cell c{x + dx, y + dy};
+        if (!grid_.IsFree(c)) continue;
+        // No corner cutting: a diagonal step needs both side cells free.
+        if (dx != 0 && dy != 0 && (!grid_.IsFree(Cell{x + dx, y}) || !grid_.IsFree(Cell{x, y + dy}))) {
+          continue;
+        }
+        const int64_t j = static_cast<int64_t>(c.iy) * nx + c.ix;
+        const double nd = d + r * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          heap.push({nd, j});
+        }
+      }
+    }
+  }
+  return dist;
+}
+
+double TravelGraph::GridDistance(const Vec2& a, const Vec2& b) const {
+  if (grid_.ComponentOf(a) < 0 || grid_.ComponentOf(a) != grid_.ComponentOf(b)) return kInf;
+  return FieldDistance(GridField(a), b);
+}
+
+double TravelGraph::FieldDistance(const std::vector<double>& field, const Vec2& b) const {
+  const Cell cb = grid_.CellOf(b);
+  if (!grid_.InGrid(cb)) return kInf;
+  return field[static_cast<size_t>(cb.iy) * grid_.nx() + cb.ix] + (grid_.CentreOf(cb) - b).norm();
 }
 
 double TravelGraph::Distance(const Vec3& a, const Vec3& b) const {
@@ -151,15 +216,20 @@ std::vector<Vec3> TravelGraph::Path(const Vec3& a, const Vec3& b) const {
       last = t;
     }
   }
-  if (last < 0) return {};
-  // a -> first corner -> ... -> last corner -> b.
-  const int m = num_nodes();
-  Polyline2 pts = {a2};
-  for (int k = hop[last]; k >= 0; k = next_[k * m + last]) {
-    pts.push_back(nodes_[k]);
-    if (k == last) break;
+  Polyline2 pts;
+  if (last >= 0) {
+    // a -> first corner -> ... -> last corner -> b.
+    const int m = num_nodes();
+    pts = {a2};
+    for (int k = hop[last]; k >= 0; k = next_[k * m + last]) {
+      pts.push_back(nodes_[k]);
+      if (k == last) break;
+    }
+    pts.push_back(b2);
+  } else {
+    pts = grid_.ShortestPath(a2, b2);  // no corner route: the grid's own path
+    if (pts.empty()) return {};
   }
-  pts.push_back(b2);
   double total = 0.0;
   for (size_t i = 1; i < pts.size(); ++i) total += (pts[i] - pts[i - 1]).norm();
   std::vector<Vec3> out;
@@ -183,6 +253,15 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     if (free[i]) vis[i] = VisibleNodes(Xy(pts[i]));
   }
   std::vector<double> di(m);
+  // Grid distance fields of the points that need them (no corner route), computed once each:
+  // from the end that sees no corner when there is one, since all its pairs need it.
+  std::map<int, std::vector<double>> fields;
+  auto grid_distance = [&](int i, int j) {
+    const int src = vis[j].empty() ? j : i, dst = src == i ? j : i;
+    auto it = fields.find(src);
+    if (it == fields.end()) it = fields.emplace(src, GridField(Xy(pts[src]))).first;
+    return FieldDistance(it->second, Xy(pts[dst]));
+  };
   for (int i = 0; i < n; ++i) {
     const Vec2 a = Xy(pts[i]);
     bool have_di = false;
@@ -202,6 +281,10 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
             have_di = true;
           }
           for (int t : vis[j]) h = std::min(h, di[t] + (nodes_[t] - b).norm());
+          if (h == kInf && grid_.ComponentOf(a) >= 0 &&
+              grid_.ComponentOf(a) == grid_.ComponentOf(b)) {
+            h = grid_distance(i, j);
+          }
         }
       }
       const double d = h == kInf ? kInf : std::hypot(h, pts[j].z() - pts[i].z());

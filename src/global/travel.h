@@ -20,7 +20,8 @@ struct TravelOptions {
 
 /// Travel lengths and paths between points of the free space of one scene's reference map.
 /// Points given to it should be free (FreeGrid at the UAV radius); others are reported as
-/// unreachable (infinite distance, empty path).
+/// unreachable (infinite distance, empty path). Where no route through the corners exists
+/// (corner nodes squeezed out of a narrow passage), the grid's A* path is used.
 class TravelGraph {
  public:
   TravelGraph(const Scene& scene, const TravelOptions& options = {});
@@ -49,6 +50,12 @@ class TravelGraph {
   /// Distances from a to every corner node through at most one visible corner first.
   std::vector<double> NodeDistancesFrom(const Vec2& a, std::vector<int>* first_hop) const;
   std::vector<int> VisibleNodes(const Vec2& a) const;
+  /// Grid (octile) shortest-path length, the fallback when no corner route exists.
+  double GridDistance(const Vec2& a, const Vec2& b) const;
+  /// Distance to b read from a GridField.
+  double FieldDistance(const std::vector<double>& field, const Vec2& b) const;
+  /// Dijkstra distances (8-connected, no corner cutting) from `from` to every grid cell.
+  std::vector<double> GridField(const Vec2& from) const;
 
   TravelOptions options_;
   FreeGrid grid_;

@@ -16,11 +16,17 @@ std::vector<double> Centres(double lo, double hi, int n) {
 
 }  // namespace
 
+PositionCheck ClearanceCheck(const Solids& solids, const ViewpointOptions& o) {
+  const double clearance = o.uav_radius_m + o.margin_m;
+  return [&solids, clearance](const Vec2& xy) {
+    return !solids.InsideSolid(xy) && solids.Clearance(xy) >= clearance;
+  };
+}
+
 ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
-                                const Solids& solids, double wall_height,
+                                const PositionCheck& usable, double wall_height,
                                 const CameraModel& camera, const ViewpointOptions& o) {
   ViewpointSet out;
-  const double clearance = o.uav_radius_m + o.margin_m;
   const double tan_h = std::tan(DegToRad(0.5 * camera.hfov_deg));
   const double tan_v = std::tan(DegToRad(0.5 * camera.vfov_deg));
   const double z_lo = std::min(o.min_z_m, 0.5 * wall_height);
@@ -45,7 +51,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
       for (int k = 0; k < ncol; ++k) {
         const Vec2 on_surface = seg.a + ss[k] * seg.dir;
         const Vec2 xy = on_surface + d * seg.normal;
-        const bool ok = !solids.InsideSolid(xy) && solids.Clearance(xy) >= clearance;
+        const bool ok = usable(xy);
         for (int r = 0; r < nrow; ++r) {
           if (!ok) {
             ++missing;

@@ -3,16 +3,17 @@
 // many rows as the wall height needs; moved or dropped where they would collide.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "global/segmentation.h"
 #include "sensing/camera.h"
-#include "world/solids.h"
+#include "world/solids.h"  // ClearanceCheck
 
 namespace asip {
 
 struct ViewpointOptions {
-  double standoff_m = 1.6;      ///< nominal distance from the surface, m
+  double standoff_m = 2.0;      ///< nominal distance from the surface, m
   double min_standoff_m = 0.7;  ///< closest standoff tried when the nominal one collides, m
   double standoff_step_m = 0.1; ///< standoff decrement when looking for room, m
   double overlap = 0.2;         ///< share of a footprint overlapping its neighbour's (0..0.9)
@@ -38,13 +39,19 @@ struct ViewpointSet {
   int dropped = 0;  ///< viewpoints with no collision-free standoff
 };
 
+/// Whether a UAV can hover at a horizontal position (clearance, reachability).
+using PositionCheck = std::function<bool(const Vec2&)>;
+
 /// Viewpoints for every segment. Spacing along the segment is the footprint width
 /// 2 d tan(hfov / 2) times (1 - overlap); rows likewise from the VFOV, between min_z_m and
-/// wall_height - ceiling_margin_m. A segment whose viewpoints would come closer than
-/// uav_radius_m + margin_m to a wall has its standoff reduced in standoff_step_m steps down to
-/// min_standoff_m; viewpoints still colliding are dropped.
+/// wall_height - ceiling_margin_m. A segment some of whose viewpoints fail `usable` has its
+/// standoff reduced in standoff_step_m steps down to min_standoff_m, keeping the standoff
+/// that loses fewest; viewpoints still failing are dropped.
 ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
-                                const Solids& solids, double wall_height,
+                                const PositionCheck& usable, double wall_height,
                                 const CameraModel& camera, const ViewpointOptions& options = {});
+
+/// The usual check: at least uav_radius_m + margin_m from every solid edge, outside solids.
+PositionCheck ClearanceCheck(const Solids& solids, const ViewpointOptions& options);
 
 }  // namespace asip

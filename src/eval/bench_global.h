@@ -1,0 +1,54 @@
+// The harness behind `asip bench global`: every planning method on the same generated scenes
+// (configs x instances), scored by the independent evaluator, summarised like the paper's
+// Table I (mean +- std of coverage, length, |dyaw|, and plan time per config and method).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "global/planner.h"
+
+namespace asip {
+
+struct GlobalBenchOptions {
+  std::vector<int> configs = {1, 2, 3, 4, 5};  ///< scene configurations (SPEC section 5)
+  int instances = 10;                          ///< scenes per configuration
+  uint64_t seed = 1;                           ///< instance i of a config uses seed + i
+  std::vector<std::string> methods;            ///< empty: every method of PlannerMethods()
+  GlobalPlanOptions plan;                      ///< the same options for every method
+};
+
+/// One plan's figures.
+struct GlobalBenchSample {
+  int config = 0;
+  uint64_t seed = 0;
+  std::string method;
+  double coverage = 0.0, length_m = 0.0, dyaw_rad = 0.0, plan_time_s = 0.0;
+  int n_viewpoints = 0;
+};
+
+struct GlobalBenchRow {
+  int config = 0;
+  std::string method;
+  int instances = 0;
+  double coverage_mean = 0, coverage_std = 0, length_m_mean = 0, length_m_std = 0;
+  double dyaw_rad_mean = 0, dyaw_rad_std = 0, plan_time_s_mean = 0, plan_time_s_max = 0;
+  double viewpoints_mean = 0;
+};
+
+struct GlobalBenchReport {
+  std::vector<GlobalBenchSample> samples;
+  std::vector<GlobalBenchRow> rows;  ///< per config, then method in the order given
+};
+
+/// Called after each plan with (done, total, sample).
+using BenchProgress = std::function<void(int, int, const GlobalBenchSample&)>;
+
+GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& options,
+                                 const BenchProgress& progress = {});
+
+/// Mean and (population) standard deviation.
+std::pair<double, double> MeanStd(const std::vector<double>& v);
+
+}  // namespace asip

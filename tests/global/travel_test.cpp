@@ -1,0 +1,91 @@
+// Collision-free travel: straight where the UAV fits, around walls otherwise, with lengths
+// close to the hand-computed geodesic and every path segment clear of walls.
+#include "global/travel.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "world/plan.h"
+#include "world/solids.h"
+
+namespace asip {
+namespace {
+
+// A 10 x 10 m room split by a wall along x = 5 from y = 0 to y = 7 (0.2 m thick).
+Scene SplitRoom() {
+  Scene s;
+  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  s.walls.push_back({{{5, 0.5}, {5, 7}}, false, 0.2, ""});
+  s.walls[0].points = {{5, 1}, {5, 7}};
+  s.walls.push_back({{{5, 0.0}, {5, 1}}, false, 0.2, ""});
+  s.walls[1].points = {{5, 0.2}, {5, 1.0}};
+  return s;
+}
+
+void ExpectClear(const Scene& s, const std::vector<Vec3>& path, double radius) {
+  const Solids solids(s);
+  for (size_t i = 1; i < path.size(); ++i) {
+    const int steps = static_cast<int>(std::ceil((path[i] - path[i - 1]).norm() / 0.02)) + 1;
+    for (int k = 0; k <= steps; ++k) {
+      const Vec2 p = Xy(path[i - 1] + (path[i] - path[i - 1]) * (double(k) / steps));
+      ASSERT_FALSE(solids.InsideSolid(p));
+      ASSERT_GE(solids.Clearance(p), radius - 1e-6) << p.transpose();
+    }
+  }
+}
+
+TEST(Travel, StraightWhenVisible) {
+  const Scene s = SplitRoom();
+  const TravelGraph g(s);
+  EXPECT_TRUE(g.Visible({2, 2}, {2, 8}));
+  EXPECT_DOUBLE_EQ(g.Distance({2, 2, 1}, {2, 8, 1}), 6.0);
+  EXPECT_DOUBLE_EQ(g.Distance({2, 2, 1}, {2, 6, 4}), 5.0);  // 4 m across, 3 m up
+  EXPECT_EQ(g.Path({2, 2, 1}, {2, 8, 1}).size(), 2u);
+}
+
+TEST(Travel, AroundTheWallNearTheGeodesic) {
+  const Scene s = SplitRoom();
+  const TravelGraph g(s);
+  const Vec3 a(3, 3, 1), b(7, 3, 1);
+  EXPECT_FALSE(g.Visible(Xy(a), Xy(b)));
+  // The wall's top end is at (5, 7.0) plus 0.1 m; around it at the UAV radius the geodesic is
+  // at least 2 * |(2, 4.1)| = 9.12 m; the corner nodes keep the radius plus margins.
+  const double d = g.Distance(a, b);
+  EXPECT_GT(d, 2 * std::hypot(2.0, 4.1));
+  EXPECT_LT(d, 1.15 * 2 * std::hypot(2.0, 4.1));  // corner nodes sit 0.51 m out
+  const std::vector<Vec3> path = g.Path(a, b);
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_NEAR(PathLength(path), d, 1e-9);
+  ExpectClear(s, path, 0.3);
+}
+
+TEST(Travel, MatrixAgreesWithPairwiseDistances) {
+  const Scene s = SplitRoom();
+  const TravelGraph g(s);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.6, 9.4);
+  std::vector<Vec3> pts;
+  while (pts.size() < 25) {
+    const Vec3 p(u(rng), u(rng), 1.0);
+    if (g.IsFree(Xy(p))) pts.push_back(p);
+  }
+  const std::vector<double> m = g.DistanceMatrix(pts);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    for (size_t j = 0; j < pts.size(); ++j) {
+      EXPECT_NEAR(m[i * pts.size() + j], i == j ? 0.0 : g.Distance(pts[i], pts[j]), 1e-9);
+    }
+  }
+}
+
+TEST(Travel, ClosedOffRegionIsUnreachable) {
+  Scene s;
+  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  s.walls.push_back({{{6, 0.05}, {6, 9.95}}, false, 0.2, ""});  // wall across the room
+  const TravelGraph g(s);
+  EXPECT_EQ(g.Distance({2, 5, 1}, {8, 5, 1}), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(g.Path({2, 5, 1}, {8, 5, 1}).empty());
+}
+
+}  // namespace
+}  // namespace asip

@@ -1,0 +1,54 @@
+// Viewpoints per segment: hand-computed column and row counts, facing yaw, and the standoff
+// reduced or viewpoints dropped where the nominal standoff has no room.
+#include "global/viewpoints.h"
+
+#include <gtest/gtest.h>
+
+namespace asip {
+namespace {
+
+TEST(Viewpoints, HandComputedPatternOnAStraightWall) {
+  Scene s;
+  s.wall_height = 3.0;
+  s.boundary = {{0, 0}, {10, 0}, {10, 8}, {0, 8}};
+  const TargetSurface ts = BuildTargetSurface(s, 0.1);
+  const auto segs = SegmentSurface(ts);
+  const Solids solids(s);
+  ViewpointOptions o;  // standoff 2.0 m, overlap 0.2
+  const ViewpointSet set = GenerateViewpoints(segs, ClearanceCheck(solids, o), 3.0, CameraModel{}, o);
+  // Along: 2 * 2 * tan(43.5 deg) * 0.8 = 3.04 m; the 10 m wall needs 4 columns (8 m: 3).
+  // Up: 2 * 2 * tan(29 deg) * 0.8 = 1.77 m; 3 m needs 2 rows at z = 0.75 and 2.25.
+  int bottom = 0;
+  for (const auto& v : set.viewpoints) {
+    const auto& seg = segs[v.segment];
+    if (seg.normal.y() > 0.5) {  // the wall at y = 0, facing +y
+      ++bottom;
+      EXPECT_NEAR(v.p.y(), 2.0, 1e-9);
+      EXPECT_NEAR(v.yaw, -kPi / 2, 1e-9);
+      EXPECT_TRUE(v.p.z() == 0.75 || v.p.z() == 2.25) << v.p.z();
+    }
+  }
+  EXPECT_EQ(bottom, 4 * 2);
+  EXPECT_EQ(set.viewpoints.size(), 2u * (4 + 4 + 3 + 3));
+  EXPECT_EQ(set.dropped, 0);
+}
+
+TEST(Viewpoints, NarrowPassageReducesTheStandoff) {
+  // A wall 1.5 m in front of the bottom boundary: no room at 2 m, room at 1.1 m or less.
+  Scene s;
+  s.boundary = {{0, 0}, {10, 0}, {10, 8}, {0, 8}};
+  s.walls.push_back({{{-0.0, 1.6}, {10.0, 1.6}}, false, 0.2, ""});
+  s.walls[0].points = {{0.5, 1.6}, {9.5, 1.6}};
+  const TargetSurface ts = BuildTargetSurface(s, 0.1);
+  const auto segs = SegmentSurface(ts);
+  const Solids solids(s);
+  ViewpointOptions o;
+  const ViewpointSet set = GenerateViewpoints(segs, ClearanceCheck(solids, o), 3.0, CameraModel{}, o);
+  EXPECT_GT(set.moved, 0);
+  for (const auto& v : set.viewpoints) {
+    EXPECT_GE(solids.Clearance(Xy(v.p)), o.uav_radius_m + o.margin_m - 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace asip
