@@ -28,7 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 # One static library per layer, each linking only the layers below it:
-# geometry < world < sensing < global < eval < io < apps.
+# geometry < world < sensing < global, local < sim < eval < io < apps.
 function(asip_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
@@ -47,7 +47,9 @@ asip_layer(geometry Eigen3::Eigen fmt::fmt)
 asip_layer(world asip_geometry nlohmann_json::nlohmann_json)
 asip_layer(sensing asip_world)
 asip_layer(global asip_sensing)
-asip_layer(eval asip_global)
+asip_layer(local asip_sensing)
+asip_layer(sim asip_global asip_local)
+asip_layer(eval asip_sim)
 asip_layer(io asip_eval)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)

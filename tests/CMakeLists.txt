@@ -6,7 +6,7 @@ include(GoogleTest)
 set(ASIP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(ASIP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
 
-foreach(layer geometry world sensing global eval io apps)
+foreach(layer geometry world sensing global local sim eval io apps)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   if(NOT test_srcs)
     continue()

@@ -9,7 +9,9 @@
 
 #include "commands.h"
 #include "eval/evaluate.h"
+#include "global/planner.h"
 #include "io/figure.h"
+#include "io/plan_json.h"
 #include "io/scene_json.h"
 #include "world/generator.h"
 
@@ -32,22 +34,33 @@ void AddDemo(CLI::App& app) {
     SaveScene(scene, scene_path);
     const EvalOptions eval;
     const CoverageMap map = ComputeCoverage(scene, {}, false, eval);
-    const std::string fig = *out + "/scene.svg";
-    WriteFigure(fig, scene, nullptr, eval, "asip demo: default scene (config 5, seed 1)");
+    WriteFigure(*out + "/scene.svg", scene, nullptr, eval,
+                "asip demo: default scene (config 5, seed 1)");
+    // Global plan on the reference map (the hidden obstacles are not read).
+    const Plan plan = PlanScene(scene, "asip", GlobalPlanOptions{});
+    const std::string plan_path = *out + "/plan.json";
+    SavePlan(plan, plan_path);
+    const PlanOrRun drawn = plan;
+    const std::string fig = *out + "/plan.svg";
+    WriteFigure(fig, scene, &drawn, eval, "asip demo: global plan (asip method)");
+    const PlanMetrics pm = EvaluatePlan(scene, plan, eval);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << fmt::format(
         "asip demo\n"
-        "  scene         {} (config 5, seed 1)\n"
-        "  components    {}\n"
-        "  obstacles     {} (hidden from the planner)\n"
-        "  target faces  {}\n"
-        "  target cells  {} of {:.2f} m, {:.1f} m^2\n"
-        "  figure        {}\n"
-        "  time          {:.2f} s\n"
-        "(the global planner and the closed-loop flight join the demo as they land)\n",
+        "  scene          {} (config 5, seed 1): {} components, {} hidden obstacles\n"
+        "  targets        {} faces, {} cells of {:.2f} m, {:.1f} m^2\n"
+        "  plan           {}: {} viewpoints in {} clusters, planned in {:.3f} s\n"
+        "  coverage       {:.2f} % (reference map, recomputed by the evaluator)\n"
+        "  length         {:.1f} m\n"
+        "  mean |dyaw|    {:.3f} rad\n"
+        "  figures        {}/scene.svg, {}\n"
+        "  total time     {:.2f} s\n"
+        "(the closed-loop flight joins the demo when it lands)\n",
         scene_path, scene.walls.size(), scene.obstacles.size(), map.surface.faces.size(),
-        map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, fig, secs);
+        map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path,
+        pm.n_viewpoints, plan.clusters.size(), plan.metrics["plan_time_s"].get<double>(),
+        100 * pm.coverage, pm.length_m, pm.mean_abs_dyaw_rad, *out, fig, secs);
   });
 }
 

@@ -48,7 +48,7 @@ class Canvas {
   double scale() const { return scale_; }
   double map_w() const { return map_w_; }
   double map_h() const { return map_h_; }
-  static constexpr double kLeft = 70, kTop = 50, kBottom = 60, kLegend = 250;
+  static constexpr double kLeft = 70, kTop = 50, kBottom = 60, kLegend = 290;
 
  private:
   Vec2 lo_, hi_;

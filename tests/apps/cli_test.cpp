@@ -170,6 +170,9 @@ TEST_F(Cli, DemoWritesItsFiles) {
   EXPECT_NE(r.out.find("asip demo"), std::string::npos);
   EXPECT_TRUE(fs::exists(P("demo/scene.json")));
   EXPECT_TRUE(fs::exists(P("demo/scene.svg")));
+  EXPECT_TRUE(fs::exists(P("demo/plan.json")));
+  EXPECT_TRUE(fs::exists(P("demo/plan.svg")));
+  EXPECT_NE(r.out.find("coverage       "), std::string::npos);
 }
 
 }  // namespace
