@@ -26,6 +26,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # ROS map images
+find_package(yaml-cpp REQUIRED)                                  # ROS map_server YAML
+find_package(GeographicLib REQUIRED)                             # local metres <-> lat/lon
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)        # DXF floor plans
+pkg_check_modules(OCTOMAP REQUIRED IMPORTED_TARGET octomap)      # .bt / .ot map files
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
+# LBFGS++ (liblbfgspp-dev) is header-only: <LBFGS.h> on the default include path.
 
 # One static library per layer, each linking only the layers below it:
 # geometry < world < sensing < global, local < sim < eval < io < apps.
@@ -45,12 +53,13 @@ endfunction()
 
 asip_layer(geometry Eigen3::Eigen fmt::fmt)
 asip_layer(world asip_geometry nlohmann_json::nlohmann_json)
-asip_layer(sensing asip_world)
+asip_layer(sensing asip_world PkgConfig::OCTOMAP)
 asip_layer(global asip_sensing)
 asip_layer(local asip_sensing)
 asip_layer(sim asip_global asip_local)
 asip_layer(eval asip_sim)
-asip_layer(io asip_eval)
+asip_layer(io asip_eval ${OpenCV_LIBS} yaml-cpp GeographicLib::GeographicLib PkgConfig::DXFLIB
+           PkgConfig::CAIRO)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
 add_executable(asip ${app_srcs})
