@@ -29,7 +29,7 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # ROS map images
 find_package(yaml-cpp REQUIRED)                                  # ROS map_server YAML
-find_package(GeographicLib REQUIRED)                             # local metres <-> lat/lon
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)  # metres <-> lat/lon
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)        # DXF floor plans
 pkg_check_modules(OCTOMAP REQUIRED IMPORTED_TARGET octomap)      # .bt / .ot map files
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
@@ -58,7 +58,7 @@ asip_layer(global asip_sensing)
 asip_layer(local asip_sensing)
 asip_layer(sim asip_global asip_local)
 asip_layer(eval asip_sim)
-asip_layer(io asip_eval ${OpenCV_LIBS} yaml-cpp GeographicLib::GeographicLib PkgConfig::DXFLIB
+asip_layer(io asip_eval ${OpenCV_LIBS} yaml-cpp PkgConfig::GEOGRAPHICLIB PkgConfig::DXFLIB
            PkgConfig::CAIRO)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
