@@ -184,6 +184,10 @@ nlohmann::ordered_json ParseJson(const std::string& text, const std::string& fil
   if (at >= text.size() || text.find_first_not_of(" \t\r\n", at) == std::string::npos) {
     return ThrowSyntax(file, line, col, "(top level)", "file ends early");
   }
+  // A bad word (e.g. `nul`, `True`) is reported where it starts.
+  if (!word.empty() && std::isalpha(static_cast<unsigned char>(word[0]))) {
+    return ThrowSyntax(file, tline, tcol, tracker.path(), "");
+  }
   return ThrowSyntax(file, line, col, tracker.path(), "");
 }
 

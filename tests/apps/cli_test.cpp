@@ -112,6 +112,42 @@ TEST_F(Cli, BadScenesGiveOneLineAndStatusTwo) {
   ExpectError(Run("evaluate " + dir_.string() + " " + P("plan.json")), "is a directory");
 }
 
+TEST_F(Cli, EveryKindOfBadSceneFailsCleanlyInEveryCommand) {
+  const std::string head = R"({"format": "asip-scene/1", )";
+  const std::vector<std::pair<std::string, std::string>> scenes = {
+      {R"({"format": "asip-scene/1"})", "boundary: missing required key"},
+      {head + R"("wall_height": "high", "boundary": [[0,0],[4,0],[4,4]]})",
+       "wall_height: expected a number, got a string"},
+      {head + R"("boundary": [[0,0],[4,0],[4,NaN]]})", "boundary[2]: not a finite number"},
+      {head + R"("boundary": [[0,0],[4,0]]})", "boundary: polygon has 2 distinct points"},
+      {head + R"("boundary": [[0,0],[4,0],[4,4],[0,4]], "walls": [{"points": [[1,1],[1,1]]}]})",
+       "walls[0].points: zero-length wall"},
+      {head + R"("boundary": [[0,0],[4,4],[4,0],[0,4]]})", "boundary: self-intersecting"},
+      {head + R"("boundary": [[0,0],[4,0],[4,4],[0,4]], "walls": [{"points": [[1,1],[9,1]]}]})",
+       "walls[0].points[1]: outside the boundary"},
+      {head + R"("boundary": [[0,0],[4,0],[4,4],[0,4]],
+         "walls": [{"points": [[1,1],[2,1]], "thickness": -0.2}]})",
+       "walls[0].thickness: negative thickness"},
+      {"", "empty file"},
+      {"not json at all", "line 1, column 1: not valid JSON"},
+  };
+  Write("plan.json", kPlan);
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const std::string name = "bad" + std::to_string(i) + ".json";
+    Write(name, scenes[i].first);
+    ExpectError(Run("evaluate " + P(name) + " " + P("plan.json")), name + ": " + scenes[i].second);
+    ExpectError(Run("render " + P(name) + " --out " + P("out.svg")), scenes[i].second);
+    ExpectError(Run("plan " + P(name) + " --out " + P("out.json")), scenes[i].second);
+    EXPECT_FALSE(fs::exists(P("out.svg")));
+    EXPECT_FALSE(fs::exists(P("out.json")));
+  }
+  // Nothing but the inputs was left in the folder (no temporary files either).
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    const std::string f = e.path().filename().string();
+    EXPECT_TRUE(f.rfind("bad", 0) == 0 || f == "plan.json" || f.rfind("std", 0) == 0) << f;
+  }
+}
+
 TEST_F(Cli, BadPlansGiveOneLineAndStatusTwo) {
   Write("room.json", kRoom);
   Write("p1.json", R"({"format": "asip-plan/1", "viewpoints": [{"p": [2, 2], "yaw": 0}]})");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "geometry/polygon.h"
@@ -182,6 +183,8 @@ TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
       const double ours = ComputeCoverage(s, poses, truth, EvalOptions{}).coverage();
       const double ref = RefCoverage(s, poses, truth);
       EXPECT_NEAR(ours, ref, 0.01) << "config " << config << (truth ? " true world" : " reference");
+      std::printf("config %d %-10s ours %.5f reference %.5f difference %+.5f\n", config,
+                  truth ? "true world" : "reference", ours, ref, ours - ref);
       EXPECT_GT(ours, 0.05);
     }
   }
