@@ -171,14 +171,40 @@ std::vector<CameraPose> HandMadePoses(const Scene& s, int n, uint64_t seed) {
   return poses;
 }
 
+// Poses that look at walls through the scene's obstacles: 3.5 m from a wall cell, on the line
+// through an obstacle's centre 0.5-2 m in front of it.
+std::vector<CameraPose> PosesThroughObstacles(const Scene& s) {
+  const RefWorld w = MakeWorld(s, false);
+  const std::vector<RefCell> cells = MakeCells(s, w, 0.1);
+  std::vector<CameraPose> poses;
+  for (const Box& b : s.obstacles) {
+    const Vec3 c(0.5 * (b.min.x() + b.max.x()), 0.5 * (b.min.y() + b.max.y()), 0.3);
+    int added = 0;
+    for (size_t i = 0; i < cells.size() && added < 6; i += 97) {
+      const Vec3 q(cells[i].c.x(), cells[i].c.y(), 0.3);
+      const double d = (q - c).norm();
+      if (d < 0.5 || d > 2.0) continue;
+      const Vec3 dir = (c - q).normalized();
+      const Vec3 p = q + 3.5 * dir;
+      if (InSolid(w, Xy(p))) continue;
+      poses.push_back({p, std::atan2(-dir.y(), -dir.x())});
+      ++added;
+    }
+  }
+  return poses;
+}
+
 TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
+  double occluded_total = 0.0;  // coverage the obstacles take away, summed over configs
   for (int config = 1; config <= 5; ++config) {
     GeneratorOptions g;
     g.config = config;
     g.seed = 100 + config;
     g.obstacles = 4;
     const Scene s = GenerateScene(g);
-    const std::vector<CameraPose> poses = HandMadePoses(s, 60, config);
+    std::vector<CameraPose> poses = HandMadePoses(s, 100, config);
+    for (const CameraPose& p : PosesThroughObstacles(s)) poses.push_back(p);
+    double by_world[2] = {0, 0};
     for (bool truth : {false, true}) {
       const double ours = ComputeCoverage(s, poses, truth, EvalOptions{}).coverage();
       const double ref = RefCoverage(s, poses, truth);
@@ -186,8 +212,12 @@ TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
       std::printf("config %d %-10s ours %.5f reference %.5f difference %+.5f\n", config,
                   truth ? "true world" : "reference", ours, ref, ours - ref);
       EXPECT_GT(ours, 0.05);
+      by_world[truth] = ours;
     }
+    EXPECT_LE(by_world[1], by_world[0] + 1e-12);  // obstacles never add coverage
+    occluded_total += by_world[0] - by_world[1];
   }
+  EXPECT_GT(occluded_total, 1e-3);  // and the sample does meet some of them
 }
 
 TEST(Evaluate, PlanMetricsHandComputed) {
