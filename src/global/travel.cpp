@@ -69,77 +69,144 @@ std::vector<Vec2> CornerCandidates(const Solids& solids, double offset) {
 TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
     : options_(options), grid_(scene, GridOptions(options)) {
   const Solids solids(scene);
+  const double extent = std::max(grid_.nx(), grid_.ny()) * grid_.resolution();
+  bounded_ = extent > options.exact_extent_m;
+  link_radius_ = bounded_ ? options.link_radius_m : kInf;
+  route_radius_ = bounded_ ? options.route_radius_m : kInf;
+  pair_radius_ = bounded_ ? options.pair_radius_m : kInf;
+  // Corner buckets (also used while merging nearby candidates).
+  bucket_m_ = bounded_ ? std::max(1.0, 0.5 * options.link_radius_m) : std::max(1.0, extent);
+  bnx_ = std::max(1, static_cast<int>(std::ceil(grid_.nx() * grid_.resolution() / bucket_m_)));
+  bny_ = std::max(1, static_cast<int>(std::ceil(grid_.ny() * grid_.resolution() / bucket_m_)));
+  buckets_.assign(static_cast<size_t>(bnx_) * bny_, {});
+  auto bucket_of = [&](const Vec2& p) {
+    const int x = std::clamp(static_cast<int>((p.x() - grid_.origin().x()) / bucket_m_), 0, bnx_ - 1);
+    const int y = std::clamp(static_cast<int>((p.y() - grid_.origin().y()) / bucket_m_), 0, bny_ - 1);
+    return y * bnx_ + x;
+  };
   // Far enough out that the node's grid cell is free (the grid is conservative by up to a
   // cell's half diagonal).
   const double offset = options.uav_radius_m + options.margin_m + 0.75 * options.grid_m;
   for (const Vec2& c : CornerCandidates(solids, offset)) {
     if (!grid_.IsFree(c)) continue;
     bool near = false;
-    for (const Vec2& q : nodes_) near = near || (q - c).norm() < options.merge_nodes_m;
-    if (!near) nodes_.push_back(c);
+    for (int q : NodesNear(c, options.merge_nodes_m)) near = near || q >= 0;
+    if (near) continue;
+    buckets_[bucket_of(c)].push_back(num_nodes());
+    nodes_.push_back(c);
   }
-  // All-pairs shortest paths over the corner visibility graph (Floyd-Warshall).
+  // Links between mutually visible corners, then Dijkstra from every corner (bounded by
+  // route_radius_ in large scenes).
   const int m = num_nodes();
-  apsp_.assign(static_cast<size_t>(m) * m, kInf);
-  next_.assign(static_cast<size_t>(m) * m, -1);
+  std::vector<std::vector<std::pair<int, double>>> links(m);
   for (int i = 0; i < m; ++i) {
-    apsp_[i * m + i] = 0.0;
-    next_[i * m + i] = i;
-    for (int j = i + 1; j < m; ++j) {
-      if (!grid_.LineOfSight(nodes_[i], nodes_[j])) continue;
+    for (int j : NodesNear(nodes_[i], link_radius_)) {
+      if (j <= i || !grid_.LineOfSight(nodes_[i], nodes_[j])) continue;
       const double d = (nodes_[i] - nodes_[j]).norm();
-      apsp_[i * m + j] = apsp_[j * m + i] = d;
-      next_[i * m + j] = j;
-      next_[j * m + i] = i;
+      links[i].push_back({j, d});
+      links[j].push_back({i, d});
     }
   }
-  for (int k = 0; k < m; ++k) {
-    for (int i = 0; i < m; ++i) {
-      const double dik = apsp_[i * m + k];
-      if (dik == kInf) continue;
-      for (int j = 0; j < m; ++j) {
-        const double d = dik + apsp_[k * m + j];
-        if (d < apsp_[i * m + j]) {
-          apsp_[i * m + j] = d;
-          next_[i * m + j] = next_[i * m + k];
+  routes_.assign(m, {});
+  std::vector<double> dist(m, kInf);
+  std::vector<int> pred(m, -1), touched;
+  using Item = std::pair<double, int>;
+  for (int src = 0; src < m; ++src) {
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    dist[src] = 0.0;
+    pred[src] = src;
+    touched = {src};
+    heap.push({0.0, src});
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist[u]) continue;
+      for (const auto& [v, w] : links[u]) {
+        const double nd = d + w;
+        if (nd < dist[v] && nd <= route_radius_) {
+          if (dist[v] == kInf) touched.push_back(v);
+          dist[v] = nd;
+          pred[v] = u;
+          heap.push({nd, v});
         }
       }
     }
+    std::sort(touched.begin(), touched.end());
+    for (int v : touched) {
+      routes_[src].push_back({v, dist[v], pred[v]});
+      dist[v] = kInf;
+      pred[v] = -1;
+    }
   }
+}
+
+std::vector<int> TravelGraph::NodesNear(const Vec2& p, double radius) const {
+  std::vector<int> out;
+  const double r = std::min(radius, 1e9);
+  const int x0 = std::max(0, static_cast<int>((p.x() - r - grid_.origin().x()) / bucket_m_));
+  const int x1 = std::min(bnx_ - 1, static_cast<int>((p.x() + r - grid_.origin().x()) / bucket_m_));
+  const int y0 = std::max(0, static_cast<int>((p.y() - r - grid_.origin().y()) / bucket_m_));
+  const int y1 = std::min(bny_ - 1, static_cast<int>((p.y() + r - grid_.origin().y()) / bucket_m_));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      for (int i : buckets_[y * bnx_ + x]) {
+        if ((nodes_[i] - p).norm() <= radius) out.push_back(i);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool TravelGraph::Visible(const Vec2& a, const Vec2& b) const { return grid_.LineOfSight(a, b); }
 
 std::vector<int> TravelGraph::VisibleNodes(const Vec2& a) const {
   std::vector<int> v;
-  for (int i = 0; i < num_nodes(); ++i) {
+  for (int i : NodesNear(a, link_radius_)) {
     if (grid_.LineOfSight(a, nodes_[i])) v.push_back(i);
   }
   return v;
 }
 
-std::vector<double> TravelGraph::NodeDistancesFrom(const Vec2& a,
-                                                   std::vector<int>* first_hop) const {
-  const int m = num_nodes();
-  std::vector<double> d(m, kInf);
-  if (first_hop) first_hop->assign(m, -1);
+void TravelGraph::NodeDistancesFrom(const Vec2& a, std::vector<double>* d,
+                                    std::vector<int>* first_hop,
+                                    std::vector<int>* touched) const {
+  // d is all-infinite on entry (callers reset the touched entries).
   for (int s : VisibleNodes(a)) {
     const double ds = (nodes_[s] - a).norm();
-    for (int j = 0; j < m; ++j) {
-      const double v = ds + apsp_[s * m + j];
-      if (v < d[j]) {
-        d[j] = v;
-        if (first_hop) (*first_hop)[j] = s;
+    for (const Route& r : routes_[s]) {
+      const double v = ds + r.dist;
+      if (v < (*d)[r.node]) {
+        if ((*d)[r.node] == kInf) touched->push_back(r.node);
+        (*d)[r.node] = v;
+        if (first_hop) (*first_hop)[r.node] = s;
       }
     }
   }
-  return d;
+}
+
+std::vector<int> TravelGraph::RouteNodes(int src, int dst) const {
+  std::vector<int> back = {dst};
+  auto find = [&](int v) {
+    const auto& rs = routes_[src];
+    auto it = std::lower_bound(rs.begin(), rs.end(), v,
+                               [](const Route& r, int key) { return r.node < key; });
+    return it != rs.end() && it->node == v ? it->pred : -1;
+  };
+  for (int v = dst; v != src;) {
+    v = find(v);
+    if (v < 0) return {};
+    back.push_back(v);
+  }
+  return std::vector<int>(back.rbegin(), back.rend());
 }
 
 double TravelGraph::Distance2(const Vec2& a, const Vec2& b) const {
   if (!grid_.IsFree(a) || !grid_.IsFree(b)) return kInf;
   if (Visible(a, b)) return (b - a).norm();
-  const std::vector<double> da = NodeDistancesFrom(a, nullptr);
+  std::vector<double> da(num_nodes(), kInf);
+  std::vector<int> touched;
+  NodeDistancesFrom(a, &da, nullptr, &touched);
   const std::vector<int> vb = VisibleNodes(b);
   double best = kInf;
   for (int t : vb) best = std::min(best, da[t] + (nodes_[t] - b).norm());
@@ -170,7 +237,8 @@ std::vector<double> TravelGraph::GridField(const Vec2& from) const {
         const Cell c{x + dx, y + dy};
         if (!grid_.IsFree(c)) continue;
         // No corner cutting: a diagonal step needs both side cells free.
-        if (dx != 0 && dy != 0 && (!grid_.IsFree(Cell{x + dx, y}) || !grid_.IsFree(Cell{x, y + dy}))) {
+        if (dx != 0 && dy != 0 &&
+            (!grid_.IsFree(Cell{x + dx, y}) || !grid_.IsFree(Cell{x, y + dy}))) {
           continue;
         }
         const int64_t j = static_cast<int64_t>(c.iy) * nx + c.ix;
@@ -205,8 +273,9 @@ std::vector<Vec3> TravelGraph::Path(const Vec3& a, const Vec3& b) const {
   const Vec2 a2 = Xy(a), b2 = Xy(b);
   if (!grid_.IsFree(a2) || !grid_.IsFree(b2)) return {};
   if (Visible(a2, b2)) return {a, b};
-  std::vector<int> hop;
-  const std::vector<double> da = NodeDistancesFrom(a2, &hop);
+  std::vector<double> da(num_nodes(), kInf);
+  std::vector<int> hop(num_nodes(), -1), touched;
+  NodeDistancesFrom(a2, &da, &hop, &touched);
   double best = kInf;
   int last = -1;
   for (int t : VisibleNodes(b2)) {
@@ -219,12 +288,8 @@ std::vector<Vec3> TravelGraph::Path(const Vec3& a, const Vec3& b) const {
   Polyline2 pts;
   if (last >= 0) {
     // a -> first corner -> ... -> last corner -> b.
-    const int m = num_nodes();
     pts = {a2};
-    for (int k = hop[last]; k >= 0; k = next_[k * m + last]) {
-      pts.push_back(nodes_[k]);
-      if (k == last) break;
-    }
+    for (int k : RouteNodes(hop[last], last)) pts.push_back(nodes_[k]);
     pts.push_back(b2);
   } else {
     pts = grid_.ShortestPath(a2, b2);  // no corner route: the grid's own path
@@ -252,14 +317,20 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     free[i] = grid_.IsFree(Xy(pts[i]));
     if (free[i]) vis[i] = VisibleNodes(Xy(pts[i]));
   }
-  std::vector<double> di(m);
+  std::vector<double> di(m, kInf);
+  std::vector<int> touched;
   // Grid distance fields of the points that need them (no corner route), computed once each:
   // from the end that sees no corner when there is one, since all its pairs need it.
   std::map<int, std::vector<double>> fields;
-  auto grid_distance = [&](int i, int j) {
+  auto fallback = [&](int i, int j) {
     const int src = vis[j].empty() ? j : i, dst = src == i ? j : i;
     auto it = fields.find(src);
-    if (it == fields.end()) it = fields.emplace(src, GridField(Xy(pts[src]))).first;
+    if (it == fields.end()) {
+      if (static_cast<int>(fields.size()) >= options_.max_grid_fields) {
+        return 1.5 * (Xy(pts[i]) - Xy(pts[j])).norm();
+      }
+      it = fields.emplace(src, GridField(Xy(pts[src]))).first;
+    }
     return FieldDistance(it->second, Xy(pts[dst]));
   };
   for (int i = 0; i < n; ++i) {
@@ -268,22 +339,23 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     for (int j = i + 1; j < n; ++j) {
       double h = kInf;
       const Vec2 b = Xy(pts[j]);
+      const double straight = (b - a).norm();
       if (free[i] && free[j]) {
-        if (grid_.LineOfSight(a, b)) {
-          h = (b - a).norm();
+        if (straight > pair_radius_) {
+          h = straight;  // large scenes: far pairs get the lower bound
+        } else if (grid_.LineOfSight(a, b)) {
+          h = straight;
         } else {
           if (!have_di) {  // distances from a to every corner, once per row
-            std::fill(di.begin(), di.end(), kInf);
-            for (int s : vis[i]) {
-              const double ds = (nodes_[s] - a).norm();
-              for (int k = 0; k < m; ++k) di[k] = std::min(di[k], ds + apsp_[s * m + k]);
-            }
+            for (int k : touched) di[k] = kInf;
+            touched.clear();
+            NodeDistancesFrom(a, &di, nullptr, &touched);
             have_di = true;
           }
           for (int t : vis[j]) h = std::min(h, di[t] + (nodes_[t] - b).norm());
           if (h == kInf && grid_.ComponentOf(a) >= 0 &&
               grid_.ComponentOf(a) == grid_.ComponentOf(b)) {
-            h = grid_distance(i, j);
+            h = fallback(i, j);
           }
         }
       }

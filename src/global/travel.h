@@ -16,9 +16,20 @@ struct TravelOptions {
   double margin_m = 0.1;        ///< extra clearance of corner nodes beyond the radius, m
   double grid_m = 0.1;          ///< resolution of the clearance raster, m
   double merge_nodes_m = 0.25;  ///< corner nodes closer than this are merged, m
+  /// Scenes larger than this (largest side, m) use bounded, local exact travel: corners are
+  /// linked within link_radius_m, routes searched up to route_radius_m, and point pairs
+  /// farther apart than pair_radius_m get their straight distance (a lower bound) in
+  /// DistanceMatrix. Smaller scenes are exact everywhere.
+  double exact_extent_m = 60.0;
+  double link_radius_m = 15.0;   ///< corner-to-corner and point-to-corner links, m (large scenes)
+  double route_radius_m = 40.0;  ///< longest corner route searched, m (large scenes)
+  double pair_radius_m = 25.0;   ///< exact travel only between points this close, m (large scenes)
+  int max_grid_fields = 64;      ///< grid Dijkstra fallbacks per matrix; beyond: 1.5 x straight
 };
 
 /// Travel lengths and paths between points of the free space of one scene's reference map.
+/// Corner routes come from Dijkstra over the corner visibility graph (bounded for large
+/// scenes, see TravelOptions), so building it costs O(m * k log m) for m corners with k links.
 /// Points given to it should be free (FreeGrid at the UAV radius); others are reported as
 /// unreachable (infinite distance, empty path). Where no route through the corners exists
 /// (corner nodes squeezed out of a narrow passage), the grid's A* path is used.
@@ -47,21 +58,37 @@ class TravelGraph {
   const std::vector<Vec2>& nodes() const { return nodes_; }
 
  private:
-  /// Distances from a to every corner node through at most one visible corner first.
-  std::vector<double> NodeDistancesFrom(const Vec2& a, std::vector<int>* first_hop) const;
+  struct Route {
+    int node;     ///< destination corner
+    double dist;  ///< shortest corner-graph length, m
+    int pred;     ///< previous corner on the route (the source for a direct link)
+  };
+  /// Corners linked to point a (visible, within the link radius).
   std::vector<int> VisibleNodes(const Vec2& a) const;
+  /// Distances from a to the corners reachable through its visible ones; first_hop (when
+  /// given) gets the corner a starts toward. Touched entries are listed in *touched.
+  void NodeDistancesFrom(const Vec2& a, std::vector<double>* d, std::vector<int>* first_hop,
+                         std::vector<int>* touched) const;
+  /// The corner sequence of the route src -> dst (both included).
+  std::vector<int> RouteNodes(int src, int dst) const;
   /// Grid (octile) shortest-path length, the fallback when no corner route exists.
   double GridDistance(const Vec2& a, const Vec2& b) const;
   /// Distance to b read from a GridField.
   double FieldDistance(const std::vector<double>& field, const Vec2& b) const;
   /// Dijkstra distances (8-connected, no corner cutting) from `from` to every grid cell.
   std::vector<double> GridField(const Vec2& from) const;
+  std::vector<int> NodesNear(const Vec2& p, double radius) const;
 
   TravelOptions options_;
   FreeGrid grid_;
+  bool bounded_ = false;  // large scene: local exact travel only
+  double link_radius_ = 0.0, route_radius_ = 0.0, pair_radius_ = 0.0;
   std::vector<Vec2> nodes_;
-  std::vector<double> apsp_;  // m * m shortest corner-to-corner lengths
-  std::vector<int> next_;     // m * m first hop for path reconstruction, -1 if none
+  std::vector<std::vector<Route>> routes_;  // per source corner, sorted by destination
+  // Corner buckets for radius queries.
+  double bucket_m_ = 5.0;
+  int bnx_ = 1, bny_ = 1;
+  std::vector<std::vector<int>> buckets_;
 };
 
 }  // namespace asip
