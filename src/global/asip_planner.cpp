@@ -173,6 +173,23 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     return a / ts.TotalArea();
   };
   const double pattern_coverage = covered();
+  // What dropping the colliding viewpoints costs: the area only they would have seen.
+  double dropped_loss = 0.0;
+  {
+    std::vector<uint8_t> extra(ts.cell_count(), 0);
+    std::vector<uint32_t> cells;
+    for (const SegmentViewpoint& sv : pattern.dropped_viewpoints) {
+      cells.clear();
+      ctx.visibility().SeenCells({sv.p, sv.yaw}, &cells);
+      for (uint32_t cell : cells) {
+        if (count[cell] == 0 && !extra[cell]) {
+          extra[cell] = 1;
+          dropped_loss += ts.CellArea(cell);
+        }
+      }
+    }
+    dropped_loss /= ts.TotalArea();
+  }
   int gap_added = 0, pruned = 0;
   if (o.fill_gaps) {
     std::vector<Candidate> gaps = FillGaps(ctx, SegmentOfColumn(segs, ts.columns.size()), o, &count);
@@ -295,6 +312,9 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   draft.extra_metrics["gap_viewpoints"] = gap_added;
   draft.extra_metrics["pruned_viewpoints"] = pruned;
   draft.extra_metrics["pattern_coverage"] = pattern_coverage;
+  // Coverage the dropped viewpoints alone would have added to the pattern (before gap filling,
+  // which aims at what they leave unseen).
+  draft.extra_metrics["dropped_coverage_loss"] = dropped_loss;
   draft.extra_metrics["tsp_length_m"] = tour.length;
   return AssemblePlan(ctx, std::move(draft), t0_s);
 }

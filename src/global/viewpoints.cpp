@@ -34,7 +34,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
   for (const SurfaceSegment& seg : segments) {
     const double yaw = std::atan2(-seg.normal.y(), -seg.normal.x());
     // Try the nominal standoff, then closer ones, until every viewpoint has room.
-    std::vector<SegmentViewpoint> best;
+    std::vector<SegmentViewpoint> best, best_dropped;
     int best_missing = -1;
     bool reduced = false;
     for (double d = o.standoff_m; d >= o.min_standoff_m - 1e-9; d -= o.standoff_step_m) {
@@ -45,7 +45,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
       const int nrow = std::max(1, static_cast<int>(std::ceil(wall_height / up - 1e-9)));
       std::vector<double> zs = Centres(0.0, wall_height, nrow);
       for (double& z : zs) z = std::clamp(z, z_lo, z_hi);
-      std::vector<SegmentViewpoint> vps;
+      std::vector<SegmentViewpoint> vps, lost;
       int missing = 0;
       const std::vector<double> ss = Centres(0.0, seg.length_m, ncol);
       for (int k = 0; k < ncol; ++k) {
@@ -55,6 +55,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
         for (int r = 0; r < nrow; ++r) {
           if (!ok) {
             ++missing;
+            lost.push_back({seg.id, k, r, Vec3(xy.x(), xy.y(), zs[r]), yaw, d});
             continue;
           }
           vps.push_back({seg.id, k, r, Vec3(xy.x(), xy.y(), zs[r]), yaw, d});
@@ -62,6 +63,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
       }
       if (best_missing < 0 || missing < best_missing) {
         best = vps;
+        best_dropped = lost;
         best_missing = missing;
         reduced = d < o.standoff_m - 1e-9;
       }
@@ -69,6 +71,8 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
     }
     if (reduced) out.moved += static_cast<int>(best.size());
     out.dropped += std::max(0, best_missing);
+    out.dropped_viewpoints.insert(out.dropped_viewpoints.end(), best_dropped.begin(),
+                                  best_dropped.end());
     out.viewpoints.insert(out.viewpoints.end(), best.begin(), best.end());
   }
   return out;

@@ -37,6 +37,9 @@ struct ViewpointSet {
   std::vector<SegmentViewpoint> viewpoints;
   int moved = 0;    ///< viewpoints placed closer than the nominal standoff
   int dropped = 0;  ///< viewpoints with no collision-free standoff
+  /// Where the dropped ones would have been at the standoff chosen for their segment (for
+  /// reporting what dropping them costs in coverage).
+  std::vector<SegmentViewpoint> dropped_viewpoints;
 };
 
 /// Whether a UAV can hover at a horizontal position (clearance, reachability).
