@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <functional>
 #include <numeric>
 
 namespace asip {
@@ -110,6 +111,52 @@ std::vector<int> ColumnIndices(const std::vector<Candidate>& vps,
   return out;
 }
 
+// LocalReorder of one cluster: the members as a path from `entry` that ends where the next
+// cluster is cheapest to reach. Solved as a closed asymmetric tour over entry, members and an
+// anchor standing for the next cluster (arc k -> anchor costs the cheapest step from k into
+// it), with the anchor forced straight back to the entry.
+std::vector<int> ReorderCluster(int entry, const std::vector<int>& members,
+                                const std::vector<int>& next,
+                                const std::function<double(int, int)>& d, TspOptions opt) {
+  if (members.size() <= 1) return members;
+  const bool anchored = !next.empty();
+  const int m = static_cast<int>(members.size()) + 1 + (anchored ? 1 : 0);
+  const int anchor = m - 1;
+  constexpr double kBlocked = 1e7;
+  auto node = [&](int k) { return k == 0 ? entry : members[k - 1]; };
+  std::vector<double> cost(static_cast<size_t>(m) * m, 0.0);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < m; ++j) {
+      if (i == j) continue;
+      double c;
+      if (anchored && i == anchor) {
+        c = j == 0 ? 0.0 : kBlocked;
+      } else if (anchored && j == anchor) {
+        c = kBlocked;
+        if (i != 0) {
+          for (int n : next) c = std::min(c, d(node(i), n));
+        }
+      } else if (anchored && j == 0) {
+        c = kBlocked;  // only the anchor returns to the entry
+      } else {
+        c = d(node(i), node(j));
+      }
+      cost[static_cast<size_t>(i) * m + j] = c;
+    }
+  }
+  opt.open_path = !anchored;  // without a next cluster: a plain open path from the entry
+  opt.start_node = 0;
+  opt.max_iterations = std::max<int64_t>(50, 10 * m);
+  std::vector<int> initial(m);
+  std::iota(initial.begin(), initial.end(), 0);
+  const TspResult r = ImproveTour(TspInstance::FromMatrix(m, cost), initial, opt);
+  std::vector<int> out;
+  for (int k : r.tour) {
+    if (k != 0 && !(anchored && k == anchor)) out.push_back(node(k));
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::ordered_json AsipOptionsToJson(const AsipOptions& o) {
@@ -123,6 +170,7 @@ nlohmann::ordered_json AsipOptionsToJson(const AsipOptions& o) {
            {{"standoff_m", v.standoff_m},
             {"min_standoff_m", v.min_standoff_m},
             {"overlap", v.overlap},
+            {"vertical_overlap", v.vertical_overlap},
             {"min_z_m", v.min_z_m},
             {"ceiling_margin_m", v.ceiling_margin_m},
             {"margin_m", v.margin_m}}},
@@ -217,6 +265,14 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
       if (keep[i]) kept.push_back(std::move(vps[i]));
     }
     vps = std::move(kept);
+    // Pruning may leave a few cells (at most prune_max_unique_m2 per viewpoint) unseen: aim
+    // new viewpoints at them.
+    if (o.fill_gaps) {
+      std::vector<Candidate> gaps =
+          FillGaps(ctx, SegmentOfColumn(segs, ts.columns.size()), o, &count);
+      gap_added += static_cast<int>(gaps.size());
+      for (auto& g : gaps) vps.push_back(std::move(g));
+    }
   }
 
   lap("gaps_and_pruning");
@@ -271,25 +327,9 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     for (int k = 1; k < n; ++k) column_of[k] = cols_r[k - 1];
     auto d = [&](int a, int b) { return cost[static_cast<size_t>(a) * n + b]; };
     clusters = MergeOutliers(clusters, o.clusters, column_of, d);
-    clusters = LocalReorder(clusters, [&](int entry, const std::vector<int>& members) {
-      if (members.size() <= 1) return members;
-      const int m = static_cast<int>(members.size()) + 1;
-      std::vector<int> ids = {entry < 0 ? 0 : entry};
-      ids.insert(ids.end(), members.begin(), members.end());
-      std::vector<double> sub(static_cast<size_t>(m) * m, 0.0);
-      for (int i = 0; i < m; ++i) {
-        for (int j = 0; j < m; ++j) sub[static_cast<size_t>(i) * m + j] = d(ids[i], ids[j]);
-      }
-      TspOptions lo = topt;
-      lo.max_iterations = std::max<int64_t>(50, 10 * m);
-      // Keep the TSP's own order when the reorder does not beat it.
-      const TspInstance sub_inst = TspInstance::FromMatrix(m, sub);
-      std::vector<int> initial(m);
-      std::iota(initial.begin(), initial.end(), 0);
-      const TspResult r = ImproveTour(sub_inst, initial, lo);
-      std::vector<int> out;
-      for (size_t k = 1; k < r.tour.size(); ++k) out.push_back(ids[r.tour[k]]);
-      return out;
+    clusters = LocalReorder(clusters, [&](int entry, const std::vector<int>& members,
+                                          const std::vector<int>& next) {
+      return ReorderCluster(entry < 0 ? 0 : entry, members, next, d, topt);
     });
   }
   for (size_t ci = 0; ci < clusters.size(); ++ci) {

@@ -83,13 +83,14 @@ std::vector<Cluster> MergeOutliers(std::vector<Cluster> clusters, const ClusterO
   return clusters;
 }
 
-std::vector<Cluster> LocalReorder(
-    std::vector<Cluster> clusters,
-    const std::function<std::vector<int>(int, const std::vector<int>&)>& solve_open_path) {
+std::vector<Cluster> LocalReorder(std::vector<Cluster> clusters,
+                                  const OpenPathSolver& solve_open_path) {
+  static const std::vector<int> kNone;
   int entry = -1;
-  for (Cluster& c : clusters) {
-    c.members = solve_open_path(entry, c.members);
-    entry = c.members.back();
+  for (size_t i = 0; i < clusters.size(); ++i) {
+    const std::vector<int>& next = i + 1 < clusters.size() ? clusters[i + 1].members : kNone;
+    clusters[i].members = solve_open_path(entry, clusters[i].members, next);
+    entry = clusters[i].members.back();
   }
   return clusters;
 }

@@ -38,11 +38,12 @@ std::vector<Cluster> MergeOutliers(std::vector<Cluster> clusters, const ClusterO
 
 /// Reorders the members of each cluster to shorten travel, keeping the cluster order: each
 /// cluster becomes an open path from the previous cluster's last viewpoint (entry = -1 for the
-/// start), solved by `solve_open_path(entry, members)` which returns the members in order.
-std::vector<Cluster> LocalReorder(
-    std::vector<Cluster> clusters,
-    const std::function<std::vector<int>(int entry, const std::vector<int>& members)>&
-        solve_open_path);
+/// start) toward the next cluster (`next`, empty for the last), solved by
+/// `solve_open_path(entry, members, next)` which returns the members in order.
+using OpenPathSolver = std::function<std::vector<int>(int entry, const std::vector<int>& members,
+                                                      const std::vector<int>& next)>;
+std::vector<Cluster> LocalReorder(std::vector<Cluster> clusters,
+                                  const OpenPathSolver& solve_open_path);
 
 /// The viewpoint order of a cluster sequence.
 std::vector<int> Flatten(const std::vector<Cluster>& clusters);

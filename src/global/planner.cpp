@@ -7,7 +7,7 @@
 
 namespace asip {
 
-std::vector<std::string> PlannerMethods() { return {"asip", "flat"}; }
+std::vector<std::string> PlannerMethods() { return {"asip", "flat", "fc-style", "hcpp-style"}; }
 
 Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options) {
   const double t0 = SteadySeconds();
@@ -19,6 +19,14 @@ Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOp
     AsipOptions o = options.asip;
     o.clustering = method == "asip";
     return PlanAsip(ctx, o, t0);
+  }
+  if (method == "fc-style") {
+    const PlanningContext ctx(reference, options.common);
+    return PlanFcStyle(ctx, options.fc, t0);
+  }
+  if (method == "hcpp-style") {
+    const PlanningContext ctx(reference, options.common);
+    return PlanHcppStyle(ctx, options.hcpp, t0);
   }
   std::string names;
   for (const auto& m : PlannerMethods()) names += (names.empty() ? "" : ", ") + m;

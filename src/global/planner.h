@@ -6,12 +6,16 @@
 #include <vector>
 
 #include "global/asip_planner.h"
+#include "global/fc_style.h"
+#include "global/hcpp_style.h"
 
 namespace asip {
 
 struct GlobalPlanOptions {
   CommonPlanOptions common;  ///< camera, cell size, UAV radius (shared by every method)
   AsipOptions asip;          ///< the asip method; flat uses it with clustering off
+  FcStyleOptions fc;         ///< the fc-style baseline
+  HcppStyleOptions hcpp;     ///< the hcpp-style baseline
 };
 
 /// The method names PlanScene accepts.

@@ -39,11 +39,13 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
     bool reduced = false;
     for (double d = o.standoff_m; d >= o.min_standoff_m - 1e-9; d -= o.standoff_step_m) {
       const double along = 2.0 * d * tan_h * (1.0 - o.overlap);
-      const double up = 2.0 * d * tan_v * (1.0 - o.overlap);
+      const double up = 2.0 * d * tan_v * (1.0 - o.vertical_overlap);
       const int ncol = std::max(1, static_cast<int>(std::ceil(seg.length_m / along - 1e-9)));
-      // Rows cover [0, wall_height]; each row's band is `up` tall around its height.
-      const int nrow = std::max(1, static_cast<int>(std::ceil(wall_height / up - 1e-9)));
-      std::vector<double> zs = Centres(0.0, wall_height, nrow);
+      // Rows cover the cell centres from cell_margin_m to wall_height - cell_margin_m; each
+      // row's band is `up` tall around its height.
+      const double span = std::max(0.0, wall_height - 2.0 * o.cell_margin_m);
+      const int nrow = std::max(1, static_cast<int>(std::ceil(span / up - 1e-9)));
+      std::vector<double> zs = Centres(o.cell_margin_m, wall_height - o.cell_margin_m, nrow);
       for (double& z : zs) z = std::clamp(z, z_lo, z_hi);
       std::vector<SegmentViewpoint> vps, lost;
       int missing = 0;

@@ -13,10 +13,14 @@
 namespace asip {
 
 struct ViewpointOptions {
-  double standoff_m = 2.0;      ///< nominal distance from the surface, m
+  double standoff_m = 2.7;      ///< nominal distance from the surface (one row covers 3 m), m
   double min_standoff_m = 0.7;  ///< closest standoff tried when the nominal one collides, m
   double standoff_step_m = 0.1; ///< standoff decrement when looking for room, m
   double overlap = 0.2;         ///< share of a footprint overlapping its neighbour's (0..0.9)
+  double vertical_overlap = 0.02;  ///< the same between rows of viewpoints (0..0.9)
+  /// Rows must reach the lowest and highest cell centres, this far from floor and top, m
+  /// (half the coverage cell size).
+  double cell_margin_m = 0.05;
   double uav_radius_m = 0.3;    ///< body radius, m
   double margin_m = 0.1;        ///< clearance beyond the radius a viewpoint keeps, m
   double min_z_m = 0.5;         ///< lowest flight height, m

@@ -32,6 +32,52 @@ const Json& Section(const Json& j, const std::string& path, const char* key) {
   return j.at(key);
 }
 
+// Reads j[key] into *out when present: a non-empty array of numbers, each within [lo, hi].
+void ReadList(const Json& j, const std::string& path, const char* key, double lo, double hi,
+              std::vector<double>* out) {
+  if (!j.is_object() || !j.contains(key)) return;
+  const std::string p = JoinPath(path, key);
+  RequireArray(j.at(key), p);
+  if (j.at(key).empty()) throw JsonPathError(p, "must not be empty");
+  std::vector<double> v;
+  for (size_t i = 0; i < j.at(key).size(); ++i) {
+    const double x = ReadNumber(j.at(key)[i], IndexPath(p, i));
+    if (x < lo || x > hi) {
+      throw JsonPathError(IndexPath(p, i), fmt::format("{} is outside [{}, {}]", x, lo, hi));
+    }
+    v.push_back(x);
+  }
+  *out = std::move(v);
+}
+
+// The options the two baselines share, from their config section (path p).
+template <typename Options>
+void ReadBaseline(const Json& a, const std::string& p, Options* s) {
+  const Json& sub = Section(a, p, "subspaces");
+  Read(sub, p + ".subspaces", "tile_m", 0.5, 1e3, &s->subspaces.tile_m);
+  Read(sub, p + ".subspaces", "min_area_m2", 0.0, 1e6, &s->subspaces.min_area_m2);
+  const Json& cand = Section(a, p, "candidates");
+  const std::string cp = p + ".candidates";
+  Read(cand, cp, "sample_step_m", 0.05, 100.0, &s->candidates.sample_step_m);
+  ReadList(cand, cp, "distances_m", 0.1, 100.0, &s->candidates.distances_m);
+  ReadList(cand, cp, "heights_m", 0.0, 100.0, &s->candidates.heights_m);
+  Read(cand, cp, "margin_m", 0.0, 5.0, &s->candidates.margin_m);
+  ReadList(cand, cp, "yaw_offsets_deg", -180.0, 180.0, &s->candidates.yaw_offsets_deg);
+  Read(cand, cp, "mean_direction_yaw", 0, 1, &s->candidates.mean_direction_yaw);
+  const Json& cover = Section(a, p, "cover");
+  Read(cover, p + ".cover", "min_gain_m2", 0.0, 1e3, &s->cover.min_gain_m2);
+  Read(cover, p + ".cover", "max_picks", -1, 1e9, &s->cover.max_picks);
+  Read(a, p, "prune_redundant", 0, 1, &s->prune_redundant);
+  Read(a, p, "prune_max_unique_m2", 0.0, 1e3, &s->prune_max_unique_m2);
+  const Json& tour = Section(a, p, "tour");
+  const std::string tp = p + ".tour";
+  Read(tour, tp, "global_iterations", 0, 1e12, &s->tour.global_iterations);
+  Read(tour, tp, "local_iterations_per_node", 0, 1e9, &s->tour.local_iterations_per_node);
+  Read(tour, tp, "local_min_iterations", 0, 1e12, &s->tour.local_min_iterations);
+  Read(tour, tp, "exit_toward_next", 0, 1, &s->tour.exit_toward_next);
+  Read(tour, tp, "seed", 0, 1e15, &s->tour.seed);
+}
+
 }  // namespace
 
 GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file,
@@ -62,6 +108,7 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file,
       Read(vp, vpp, "standoff_m", 0.1, 100.0, &s.viewpoints.standoff_m);
       Read(vp, vpp, "min_standoff_m", 0.1, 100.0, &s.viewpoints.min_standoff_m);
       Read(vp, vpp, "overlap", 0.0, 0.9, &s.viewpoints.overlap);
+      Read(vp, vpp, "vertical_overlap", 0.0, 0.9, &s.viewpoints.vertical_overlap);
       Read(vp, vpp, "min_z_m", 0.0, 100.0, &s.viewpoints.min_z_m);
       Read(vp, vpp, "ceiling_margin_m", 0.0, 100.0, &s.viewpoints.ceiling_margin_m);
       Read(vp, vpp, "margin_m", 0.0, 5.0, &s.viewpoints.margin_m);
@@ -76,6 +123,11 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file,
       Read(a, p, "tsp_iterations", -1, 1e12, &s.tsp_iterations);
       Read(a, p, "seed", 0, 1e15, &s.seed);
     }
+    const Json& fc = Section(j, "", "fc-style");
+    ReadBaseline(fc, "fc-style", &o.fc);
+    Read(fc, "fc-style", "v_max", 1e-3, 100.0, &o.fc.v_max);
+    Read(fc, "fc-style", "yaw_rate_max", 1e-3, 100.0, &o.fc.yaw_rate_max);
+    ReadBaseline(Section(j, "", "hcpp-style"), "hcpp-style", &o.hcpp);
     return o;
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));

@@ -62,14 +62,18 @@ TEST(MergeOutlier, TauLoopMergesGrowingClusters) {
 TEST(LocalReorder, KeepsClusterOrderAndPassesTheEntry) {
   const auto cs = Remap({2, 0, 1, 7, 5, 6}, kSegment);
   std::vector<int> entries;
-  const auto out = LocalReorder(cs, [&](int entry, const std::vector<int>& m) {
+  std::vector<size_t> next_sizes;
+  const auto out = LocalReorder(cs, [&](int entry, const std::vector<int>& m,
+                                        const std::vector<int>& next) {
     entries.push_back(entry);
+    next_sizes.push_back(next.size());
     std::vector<int> sorted = m;
     std::sort(sorted.begin(), sorted.end());
     return sorted;
   });
   EXPECT_EQ(Flatten(out), (std::vector<int>{0, 1, 2, 5, 6, 7}));
   EXPECT_EQ(entries, (std::vector<int>{-1, 2}));
+  EXPECT_EQ(next_sizes, (std::vector<size_t>{3, 0}));  // the next cluster, none after the last
 }
 
 }  // namespace

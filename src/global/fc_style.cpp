@@ -1,0 +1,85 @@
+// The fc-style baseline (see fc_style.h).
+//
+// Tuning on generated scenes of configs 1-5 (seeds 1-6 for the sweep, 1-10 to confirm); every
+// setting below kept coverage at 100.00 % unless noted; mean length / mean |dyaw| over all:
+// - tiles of 7.5 m (16 tiles): 482 m / 0.78 rad; 5 m: 479 / 0.80; 10 m (9 tiles): 472 / 0.75;
+//   12 m rounds to the same 3 x 3 tiles as 10 m. Kept 10 m.
+// - heights {0.5, 1.5, 2.5}: 472 m; {0.5, 1.2, 1.8, 2.5}: 424 m / 0.75 rad (kept); five
+//   heights 0.5..2.5: 454 m (the greedy cover is not monotone in the candidate set); two
+//   heights {0.8, 2.2}: 439 m but coverage down to 99.27 %; {0.7, 1.5, 2.3}: 99.76 %.
+// - sample step 0.5 m (kept); 0.35 m and 0.4 m: within 1 % of it, 50 % more plan time; 0.7 m:
+//   +6 % length; 1.0 m: coverage down to 99.04 %.
+// - distances 1.0..2.5 m every 0.5 m (kept); every 0.25 m: no change. Adding 3.0 m cuts the
+//   length to 306 m but doubles |dyaw| (1.24 rad) and views from farther than the 1.0-2.5 m
+//   band of the issue (ASIP's standoff is 1.6 m); left out, available through the config.
+// - greedy min gain 0.005 m^2 (kept); 0.02 m^2: -0.5 % length, coverage 99.92 %.
+// - the tour: ending each sub-space toward the next centre (kept) vs a free open path: 482 vs
+//   507 m; 5x more ILS rounds: no change (the sub-space ATSPs have 5-40 nodes).
+// - yaw facing the surface instead of the mean seen direction: 418 m / 0.65 rad, but the mean
+//   direction is FC-Planner's rule, so it stays.
+#include "global/fc_style.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace asip {
+
+nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o) {
+  return {{"subspaces", SubspaceOptionsToJson(o.subspaces)},
+          {"candidates", SurfaceCandidateOptionsToJson(o.candidates)},
+          {"cover", GreedyCoverOptionsToJson(o.cover)},
+          {"prune_redundant", o.prune_redundant},
+          {"prune_max_unique_m2", o.prune_max_unique_m2},
+          {"v_max", o.v_max},
+          {"yaw_rate_max", o.yaw_rate_max},
+          {"tour", SubspaceTourOptionsToJson(o.tour)}};
+}
+
+Plan PlanFcStyle(const PlanningContext& ctx, const FcStyleOptions& o, double t0_s) {
+  const TargetSurface& ts = ctx.surface();
+  const Subspaces subspaces = DecomposeFreeSpace(ctx.travel().grid(), o.subspaces);
+  const std::vector<CoverCandidate> candidates = SurfaceCandidates(ctx, o.candidates);
+
+  // Greedy pruning by coverage over all candidates at once.
+  std::vector<std::vector<uint32_t>> sets;
+  for (const CoverCandidate& c : candidates) sets.push_back(c.seen);
+  std::vector<int> pool(candidates.size());
+  for (size_t i = 0; i < pool.size(); ++i) pool[i] = static_cast<int>(i);
+  const std::vector<double> area = CellAreas(ts);
+  std::vector<uint8_t> covered(ts.cell_count(), 0);
+  std::vector<int> picks = GreedySetCover(sets, pool, area, &covered, o.cover);
+  const int greedy_picks = static_cast<int>(picks.size());
+  if (o.prune_redundant) picks = RemoveRedundant(sets, picks, area, o.prune_max_unique_m2);
+
+  PlanDraft draft;
+  BaselineViewpoints vps = SplitReachable(ctx, subspaces, candidates, picks, &draft);
+
+  // Time cost: max(travel / v_max, |dyaw| / yaw_rate_max) between viewpoints; travel time
+  // alone from the start and to the sub-space centres, which have no yaw.
+  const int nv = static_cast<int>(vps.p.size());
+  const size_t n = static_cast<size_t>(1 + nv + subspaces.count());
+  std::vector<double> cost = vps.travel;
+  for (size_t a = 0; a < n; ++a) {
+    for (size_t b = 0; b < n; ++b) {
+      double& c = cost[a * n + b];
+      c /= o.v_max;
+      const bool both =
+          a >= 1 && b >= 1 && a <= static_cast<size_t>(nv) && b <= static_cast<size_t>(nv);
+      if (both)
+        c = std::max(c, std::abs(WrapAngle(vps.yaw[b - 1] - vps.yaw[a - 1])) / o.yaw_rate_max);
+    }
+  }
+  const SubspaceTour tour = SequenceBySubspace(cost, vps.subspace, subspaces.count(), o.tour);
+  AppendTour(tour, vps, &draft);
+
+  draft.method = "fc-style";
+  draft.settings[draft.method] = FcStyleOptionsToJson(o);
+  draft.extra_metrics["n_subspaces"] = subspaces.count();
+  draft.extra_metrics["visited_subspaces"] = static_cast<int>(tour.subspaces.size());
+  draft.extra_metrics["candidates"] = static_cast<int>(candidates.size());
+  draft.extra_metrics["greedy_viewpoints"] = greedy_picks;
+  draft.extra_metrics["pruned_viewpoints"] = greedy_picks - static_cast<int>(picks.size());
+  return AssemblePlan(ctx, std::move(draft), t0_s);
+}
+
+}  // namespace asip

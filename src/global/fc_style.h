@@ -1,0 +1,33 @@
+// The fc-style baseline: FC-Planner's strategy in our world model (surface-offset candidates,
+// greedy pruning by coverage, sub-space decomposition, global centre order, per-sub-space ATSP).
+#pragma once
+
+#include "global/greedy_cover.h"
+#include "global/planning_context.h"
+#include "global/subspaces.h"
+
+namespace asip {
+
+/// Defaults are the best settings found on configs 1-5 (seeds 1-10); see fc_style.cpp for
+/// what else was tried.
+struct FcStyleOptions {
+  SubspaceOptions subspaces;           ///< free-space decomposition
+  SurfaceCandidateOptions candidates;  ///< offsets along the normals; yaw = mean seen direction
+  GreedyCoverOptions cover;            ///< greedy pruning by coverage
+  bool prune_redundant = true;         ///< drop picks made redundant by later ones
+  double prune_max_unique_m2 = 0.0;    ///< a pick seeing at most this alone is dropped, m^2
+  double v_max = 1.0;                  ///< speed in the ATSP time cost (SPEC 6), m/s
+  double yaw_rate_max = 0.8;           ///< yaw rate in the ATSP time cost (SPEC 6), rad/s
+  SubspaceTourOptions tour;            ///< centre order and per-sub-space ATSP
+};
+
+nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o);
+
+/// Plans with the fc-style method: candidates from SurfaceCandidates, greedy set cover over all
+/// of them, each pick assigned to the sub-space holding it, then SequenceBySubspace with
+/// cost max(travel length / v_max, |dyaw| / yaw_rate_max) in seconds. Viewpoint `segment` =
+/// sub-space, `cluster` = sub-space visiting rank. `t0_s` (SteadySeconds()) is when planning
+/// began.
+Plan PlanFcStyle(const PlanningContext& context, const FcStyleOptions& options, double t0_s);
+
+}  // namespace asip
