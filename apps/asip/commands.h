@@ -12,5 +12,7 @@ void AddRender(CLI::App& app);
 void AddDemo(CLI::App& app);
 void AddPlan(CLI::App& app);
 void AddBench(CLI::App& app);
+void AddImport(CLI::App& app);
+void AddExport(CLI::App& app);
 
 }  // namespace asip::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   asip::cli::AddPlan(app);
   asip::cli::AddEvaluate(app);
   asip::cli::AddRender(app);
+  asip::cli::AddImport(app);
+  asip::cli::AddExport(app);
   asip::cli::AddBench(app);
   asip::cli::AddDemo(app);
   std::string names;

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "io/figure_layout.h"
 #include "io/plan_json.h"
-#include "io/render_svg.h"
 
 namespace asip {
 
@@ -13,8 +13,12 @@ namespace asip {
 std::string RenderFigureSvg(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
                             const std::string& title);
 
-/// Writes the figure to path; the format follows the extension (.svg). Throws InputError for
-/// an unsupported extension.
+/// PNG bytes of the same figure (cairo).
+std::string RenderFigurePng(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
+                            const std::string& title);
+
+/// Writes the figure to path; the format follows the extension (.svg or .png, any case).
+/// Throws InputError for an unsupported extension.
 void WriteFigure(const std::string& path, const Scene& scene, const PlanOrRun* input,
                  const EvalOptions& eval, const std::string& title);
 

@@ -172,7 +172,7 @@ TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {
   ExpectError(Run("generate --config 5 --bogus --out " + P("g.json")), "--bogus");
   ExpectError(Run("generate --config five --out " + P("g.json")), "five");
   ExpectError(Run("generate --config 1 --out " + P("no/such/dir/g.json")), "does not exist");
-  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, render, bench, demo)");
+  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, render, import, export, bench, demo)");
   ExpectError(Run(""), "subcommand is required");
   Write("room.json", kRoom);
   ExpectError(Run("render " + P("room.json") + " --out " + P("x.pdf")),
@@ -198,6 +198,57 @@ TEST_F(Cli, RenderDrawsAPlanWithLegendAndScale) {
                         "x [m]", "y [m]", "coverage 23.75 %", " m</text>", "</svg>"}) {
     EXPECT_NE(svg.find(s), std::string::npos) << s;
   }
+}
+
+TEST_F(Cli, ImportRosMapAndDxfThenExport) {
+  const std::string data = ASIP_TEST_DATA_DIR;
+  Result r = Run("import " + data + "/ros_room.yaml --min-passage 0.3 --out " + P("room.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 footprints"), std::string::npos) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(P("room.json")))["format"], "asip-scene/1");
+  r = Run("import " + data + "/room_r12.dxf --wall-height 2.5 --out " + P("r12.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(P("r12.json")))["wall_height"], 2.5);
+  Write("plan.json", kPlan);
+  r = Run("export " + P("plan.json") + " --format qgc --origin 47.4,8.5,400 --out " + P("m.plan"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(P("m.plan")))["fileType"], "Plan");
+  ASSERT_EQ(Run("export " + P("plan.json") + " --format csv --out " + P("v.csv")).status, 0);
+  EXPECT_EQ(Slurp(P("v.csv")), "id,x,y,z,yaw\n0,2.000,2.000,1.000,0.000000\n");
+  ASSERT_EQ(Run("export " + P("plan.json") + " --format ply --scene " + P("r12.json") +
+                " --out " + P("c.ply")).status, 0);
+  EXPECT_EQ(Slurp(P("c.ply")).rfind("ply\nformat ascii 1.0\n", 0), 0u);
+  ASSERT_EQ(Run("render " + P("r12.json") + " " + P("plan.json") + " --out " + P("f.png")).status, 0);
+  EXPECT_EQ(Slurp(P("f.png")).substr(1, 3), "PNG");
+}
+
+TEST_F(Cli, ImportAndExportErrorsGiveOneLineAndNoFile) {
+  Write("bad.yaml", "image: x.pgm\nresolution: -2\norigin: [0, 0, 0]\n");
+  ExpectError(Run("import " + P("bad.yaml") + " --out " + P("s.json")),
+              "bad.yaml: line 2: resolution: must be positive, got -2");
+  Write("notes.txt", "hello");
+  ExpectError(Run("import " + P("notes.txt") + " --out " + P("s.json")),
+              "notes.txt: unknown input type '.txt'");
+  Write("open.dxf", "  0\nSECTION\n  2\nENTITIES\n  0\nLINE\n  8\n0\n 10\n0\n 20\n0\n 11\n5\n"
+                    " 21\n0\n  0\nENDSEC\n  0\nEOF\n");
+  ExpectError(Run("import " + P("open.dxf") + " --out " + P("s.json")),
+              "open.dxf: no closed outline to use as the boundary (1 open chains)");
+  ExpectError(Run("import " + P("open.dxf") + " --units parsec --out " + P("s.json")),
+              "--units: 'parsec' is not one of m, mm, cm, in, ft");
+  ExpectError(Run("import " + std::string(ASIP_TEST_DATA_DIR) + "/room_r12.dxf --start 1,x " +
+                  "--out " + P("s.json")),
+              "--start: 'x' is not a number");
+  EXPECT_FALSE(fs::exists(P("s.json")));
+  Write("plan.json", kPlan);
+  ExpectError(Run("export " + P("plan.json") + " --format qgc --out " + P("m.plan")),
+              "--origin: required for --format qgc");
+  ExpectError(Run("export " + P("plan.json") + " --format qgc --origin 47,8 --out " + P("m.plan")),
+              "--origin: expected LAT,LON,ALT");
+  ExpectError(Run("export " + P("plan.json") + " --format ply --out " + P("m.ply")),
+              "--scene: required for --format ply");
+  ExpectError(Run("export " + P("plan.json") + " --format kml --out " + P("m.kml")), "kml");
+  EXPECT_FALSE(fs::exists(P("m.plan")));
+  EXPECT_FALSE(fs::exists(P("m.ply")));
 }
 
 TEST_F(Cli, DemoWritesItsFiles) {

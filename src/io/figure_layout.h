@@ -1,0 +1,72 @@
+// The top-view figure drawn once onto a small canvas interface, so that the SVG and the PNG
+// (cairo) backends share the layout: walls, coverage, paths, viewpoints, legend, scale, axes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "eval/evaluate.h"
+#include "world/plan.h"
+#include "world/scene.h"
+
+namespace asip {
+
+struct RenderOptions {
+  double width_px = 1100.0;        ///< drawing width of the map area, px
+  double arrow_m = 0.45;           ///< length of a viewpoint's yaw arrow, m
+  bool show_obstacles = true;      ///< draw the scene's hidden obstacles
+  std::string title;               ///< first line of the caption
+  std::vector<std::string> notes;  ///< further caption lines (metrics)
+};
+
+/// What to draw on top of the scene; every pointer may be null.
+struct RenderLayers {
+  const CoverageMap* coverage = nullptr;  ///< colours target faces seen / unseen
+  bool targets_only = false;              ///< draw coverage's faces in one colour (no plan)
+  const Plan* plan = nullptr;             ///< viewpoints and planned path
+  const std::vector<TrajectorySample>* trajectory = nullptr;  ///< executed path
+};
+
+/// Fill of a shape: a "#rrggbb" colour ("none": no fill) and its opacity in [0, 1].
+struct Paint {
+  std::string colour = "none";
+  double opacity = 1.0;
+};
+
+/// Outline of a shape: colour ("none": no outline), width in px, dash pattern in px.
+struct Pen {
+  std::string colour = "none";
+  double width = 1.0;
+  std::vector<double> dash;
+};
+
+/// Text in px: size, weight, horizontal anchor, rotation about the anchor point.
+struct TextStyle {
+  double size = 13.0;
+  bool bold = false;
+  enum class Anchor { kStart, kMiddle, kEnd } anchor = Anchor::kStart;
+  double rotate_deg = 0.0;  ///< clockwise on screen, as SVG rotate()
+};
+
+/// Drawing primitives in pixel coordinates (x right, y down), origin at the top-left corner.
+class FigureCanvas {
+ public:
+  virtual ~FigureCanvas() = default;
+  /// Called first, once, with the figure's size in px.
+  virtual void Begin(double width, double height) = 0;
+  virtual void Polygon(const Polyline2& pts, const Paint& fill, const Pen& pen) = 0;
+  virtual void Polyline(const Polyline2& pts, const Pen& pen) = 0;
+  virtual void Circle(const Vec2& centre, double radius, const Paint& fill, const Pen& pen) = 0;
+  virtual void Text(const Vec2& at, const std::string& text, const TextStyle& style) = 0;
+  /// Called last, once.
+  virtual void End() = 0;
+};
+
+/// Draws the whole figure onto the canvas.
+void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOptions& options,
+                FigureCanvas& canvas);
+
+/// "#rrggbb" as components in [0, 1]; black for anything else.
+void ParseHexColour(const std::string& hex, double* r, double* g, double* b);
+
+}  // namespace asip
