@@ -29,19 +29,25 @@ bool ClipSegmentToRect(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2&
   return true;
 }
 
-OcclusionIndex::OcclusionIndex(std::vector<Segment2> walls, std::vector<Aabb3> boxes,
-                               double grid_m)
-    : walls_(std::move(walls)), boxes_(std::move(boxes)), grid_m_(grid_m) {
+std::pair<Vec2, Vec2> OccluderBounds(const std::vector<Segment2>& walls,
+                                     const std::vector<Aabb3>& boxes) {
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const auto& s : walls_) {
+  for (const auto& s : walls) {
     lo = lo.cwiseMin(s.a).cwiseMin(s.b);
     hi = hi.cwiseMax(s.a).cwiseMax(s.b);
   }
-  for (const auto& bx : boxes_) {
+  for (const auto& bx : boxes) {
     lo = lo.cwiseMin(Xy(bx.min));
     hi = hi.cwiseMax(Xy(bx.max));
   }
   if (!(lo.x() <= hi.x())) lo = hi = Vec2::Zero();
+  return {lo, hi};
+}
+
+OcclusionIndex::OcclusionIndex(std::vector<Segment2> walls, std::vector<Aabb3> boxes,
+                               double grid_m)
+    : walls_(std::move(walls)), boxes_(std::move(boxes)), grid_m_(grid_m) {
+  const auto [lo, hi] = OccluderBounds(walls_, boxes_);
   // Keep the grid to at most ~4M cells whatever the extent.
   grid_m_ = std::max(grid_m_, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2048.0);
   origin_ = lo - Vec2::Constant(grid_m_);

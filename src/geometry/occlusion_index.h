@@ -2,6 +2,7 @@
 // accelerated by a uniform 2D grid traversed with a DDA.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "geometry/types.h"
@@ -56,6 +57,10 @@ class OcclusionIndex {
   std::vector<std::vector<int>> wall_cells_;  // wall indices per grid cell
   std::vector<std::vector<int>> box_cells_;   // box indices per grid cell
 };
+
+/// Horizontal bounds {lo, hi} of wall segments and box footprints (zeros when both are empty).
+std::pair<Vec2, Vec2> OccluderBounds(const std::vector<Segment2>& walls,
+                                     const std::vector<Aabb3>& boxes);
 
 /// Parameter interval of the 2D segment [a, b] inside the rectangle [lo, hi]; false if none.
 bool ClipSegmentToRect(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi, double* t0,

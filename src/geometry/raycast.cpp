@@ -42,16 +42,7 @@ double RayBoxEntry(const Vec3& o, const Vec3& d, const Aabb3& box) {
 
 RayCaster::RayCaster(const OcclusionIndex& occluders, const RayCasterOptions& options)
     : options_(options), walls_(occluders.walls()), boxes_(occluders.boxes()) {
-  Vec2 lo = Vec2::Constant(kInf), hi = -lo;
-  for (const Segment2& s : walls_) {
-    lo = lo.cwiseMin(s.a).cwiseMin(s.b);
-    hi = hi.cwiseMax(s.a).cwiseMax(s.b);
-  }
-  for (const Aabb3& b : boxes_) {
-    lo = lo.cwiseMin(Xy(b.min));
-    hi = hi.cwiseMax(Xy(b.max));
-  }
-  if (!(lo.x() <= hi.x())) lo = hi = Vec2::Zero();
+  const auto [lo, hi] = OccluderBounds(walls_, boxes_);
   double g = std::max(options_.grid_m, 1e-3);
   g = std::max(g, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2048.0);  // <= ~4M cells
   options_.grid_m = g;

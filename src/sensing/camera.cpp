@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 namespace asip {
-namespace {
+namespace sensing_internal {
 
-void ReadField(const nlohmann::json& j, const char* key, double lo, double hi, double* out) {
+void ReadJsonNumber(const nlohmann::json& j, const char* key, double lo, double hi, double* out) {
   if (!j.contains(key)) return;
   const auto& v = j.at(key);
   if (!v.is_number()) throw std::runtime_error(fmt::format("{}: not a number", key));
@@ -22,16 +22,27 @@ void ReadField(const nlohmann::json& j, const char* key, double lo, double hi, d
   *out = x;
 }
 
-}  // namespace
+void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* out) {
+  if (!j.contains(key)) return;
+  const auto& v = j.at(key);
+  if (!v.is_number_integer()) throw std::runtime_error(fmt::format("{}: not an integer", key));
+  const int64_t x = v.get<int64_t>();
+  if (x < lo || x > hi) {
+    throw std::runtime_error(fmt::format("{}: {} is outside [{}, {}]", key, x, lo, hi));
+  }
+  *out = static_cast<int>(x);
+}
+
+}  // namespace sensing_internal
 
 CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   if (!j.is_object()) throw std::runtime_error("not an object");
   CameraModel c = base;
-  ReadField(j, "hfov_deg", 1e-3, 179.0, &c.hfov_deg);
-  ReadField(j, "vfov_deg", 1e-3, 179.0, &c.vfov_deg);
-  ReadField(j, "range_min_m", 0.0, 1e4, &c.range_min_m);
-  ReadField(j, "range_max_m", 1e-3, 1e4, &c.range_max_m);
-  ReadField(j, "max_incidence_deg", 0.0, 90.0, &c.max_incidence_deg);
+  sensing_internal::ReadJsonNumber(j, "hfov_deg", 1e-3, 179.0, &c.hfov_deg);
+  sensing_internal::ReadJsonNumber(j, "vfov_deg", 1e-3, 179.0, &c.vfov_deg);
+  sensing_internal::ReadJsonNumber(j, "range_min_m", 0.0, 1e4, &c.range_min_m);
+  sensing_internal::ReadJsonNumber(j, "range_max_m", 1e-3, 1e4, &c.range_max_m);
+  sensing_internal::ReadJsonNumber(j, "max_incidence_deg", 0.0, 90.0, &c.max_incidence_deg);
   if (c.range_min_m >= c.range_max_m) {
     throw std::runtime_error(fmt::format("range_min_m: {} is not below range_max_m = {}",
                                          c.range_min_m, c.range_max_m));

@@ -40,4 +40,11 @@ struct CameraFrustum {
 /// occlusion: inside the frustum (pinhole model), within range, and within max incidence.
 bool InView(const CameraFrustum& f, const CameraPose& pose, const Vec3& q, const Vec2& n);
 
+namespace sensing_internal {
+/// Sets *out from j[key] when present; throws std::runtime_error "key: what is wrong" for a
+/// non-number, a non-finite number or a value outside [lo, hi]. Shared by the sensing options.
+void ReadJsonNumber(const nlohmann::json& j, const char* key, double lo, double hi, double* out);
+void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* out);
+}  // namespace sensing_internal
+
 }  // namespace asip

@@ -9,32 +9,7 @@
 
 namespace asip {
 
-namespace sensing_internal {
 
-void ReadJsonNumber(const nlohmann::json& j, const char* key, double lo, double hi, double* out) {
-  if (!j.contains(key)) return;
-  const auto& v = j.at(key);
-  if (!v.is_number()) throw std::runtime_error(fmt::format("{}: not a number", key));
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw std::runtime_error(fmt::format("{}: not a finite number", key));
-  if (x < lo || x > hi) {
-    throw std::runtime_error(fmt::format("{}: {} is outside [{}, {}]", key, x, lo, hi));
-  }
-  *out = x;
-}
-
-void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* out) {
-  if (!j.contains(key)) return;
-  const auto& v = j.at(key);
-  if (!v.is_number_integer()) throw std::runtime_error(fmt::format("{}: not an integer", key));
-  const int64_t x = v.get<int64_t>();
-  if (x < lo || x > hi) {
-    throw std::runtime_error(fmt::format("{}: {} is outside [{}, {}]", key, x, lo, hi));
-  }
-  *out = static_cast<int>(x);
-}
-
-}  // namespace sensing_internal
 
 LidarModel LidarFromJson(const nlohmann::json& j, const LidarModel& base) {
   if (!j.is_object()) throw std::runtime_error("lidar: not an object");

@@ -67,11 +67,5 @@ Scan CastRays(const RayCaster& world, const CameraPose& pose, const std::vector<
 /// Sensor frame to world frame: yaw about z after pitch (up positive) about the body y axis.
 Vec3 BodyToWorld(const CameraPose& pose, const Vec3& v_body);
 
-namespace sensing_internal {
-/// Sets *out from j[key] when present; throws std::runtime_error "key: what is wrong" for a
-/// non-number, a non-finite number or a value outside [lo, hi]. Shared by the sensing options.
-void ReadJsonNumber(const nlohmann::json& j, const char* key, double lo, double hi, double* out);
-void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* out);
-}  // namespace sensing_internal
 
 }  // namespace asip
