@@ -74,6 +74,20 @@ struct SearchLimits {
   int64_t max_iterations = -1;
   int64_t max_stall_iterations = -1;
   bool Expired() const { return has_deadline && std::chrono::steady_clock::now() >= deadline; }
+  /// Why a search that has run `iterations` rounds, the last `stall` without improvement,
+  /// must stop now; false when it may go on.
+  bool ShouldStop(int64_t iterations, int64_t stall, TspStatus* why) const {
+    if (max_iterations >= 0 && iterations >= max_iterations) {
+      *why = TspStatus::kIterationLimit;
+    } else if (max_stall_iterations >= 0 && stall >= max_stall_iterations) {
+      *why = TspStatus::kStalled;
+    } else if (Expired()) {
+      *why = TspStatus::kTimeLimit;
+    } else {
+      return false;
+    }
+    return true;
+  }
 };
 
 struct SearchStats {

@@ -106,19 +106,7 @@ class SymmetricSearch {
     const double threshold = opts_.accept_worse * nearest / n_;
     int64_t stall = 0;
     const int max_l = std::max(1, std::min(opts_.kick_max_segment, (n_ - 2) / 2));
-    while (true) {
-      if (limits.max_iterations >= 0 && stats.iterations >= limits.max_iterations) {
-        stats.status = TspStatus::kIterationLimit;
-        break;
-      }
-      if (limits.max_stall_iterations >= 0 && stall >= limits.max_stall_iterations) {
-        stats.status = TspStatus::kStalled;
-        break;
-      }
-      if (limits.Expired()) {
-        stats.status = TspStatus::kTimeLimit;
-        break;
-      }
+    while (!limits.ShouldStop(stats.iterations, stall, &stats.status)) {
       ++stats.iterations;
       log_.clear();
       const double kick = Kick(max_l);
