@@ -168,9 +168,11 @@ TspResult Solve(const TspInstance& instance, const TspOptions& opts,
     result.tour = ExtractOrder(cost, order);
     result.iterations = stats.iterations;
     result.status = stats.status;
+    result.time_to_best_s = std::chrono::duration<double>(stats.best_at - t0).count();
   }
   result.length = TourLength(instance, result.tour, !opts.open_path);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (result.time_to_best_s <= 0.0) result.time_to_best_s = result.time_s;  // enumerated
   return result;
 }
 

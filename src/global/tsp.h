@@ -96,6 +96,9 @@ struct TspResult {
   int64_t iterations = 0;
   /// Wall-clock time of the solve [s].
   double time_s = 0.0;
+  /// Wall-clock time until the returned tour was found [s] (<= time_s): the figure to compare
+  /// with other solvers, since the search goes on until a limit stops it.
+  double time_to_best_s = 0.0;
   TspStatus status = TspStatus::kIterationLimit;
 };
 

@@ -119,6 +119,7 @@ class AsymmetricSearch {
       if (new_len < best_len - eps_) {
         len = best_len = new_len;
         best_ = tour_.order();
+        stats.best_at = std::chrono::steady_clock::now();
         stall = 0;
       } else if (new_len <= len + eps_ + threshold) {
         len = new_len;

@@ -93,6 +93,8 @@ struct SearchLimits {
 struct SearchStats {
   int64_t iterations = 0;
   TspStatus status = TspStatus::kIterationLimit;
+  /// When the returned (best) tour was found.
+  std::chrono::steady_clock::time_point best_at = std::chrono::steady_clock::now();
 };
 
 /// Improves the closed tour `order` (a permutation of 0..cost.size()-1) in place; symmetric costs.

@@ -115,6 +115,7 @@ class SymmetricSearch {
       if (new_len < best_len - eps_) {
         len = best_len = new_len;
         best_ = tour_.order();
+        stats.best_at = std::chrono::steady_clock::now();
         stall = 0;
       } else if (new_len <= len + eps_ + threshold) {
         len = new_len;  // equal or slightly longer: keep it, to drift along plateaus

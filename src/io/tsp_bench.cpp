@@ -91,6 +91,7 @@ TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
                       ? kNaN
                       : 100.0 * (res.length - it->second) / it->second;
     row.time_s = res.time_s;
+    row.time_to_best_s = res.time_to_best_s;
     row.iterations = res.iterations;
     row.status = ToString(res.status);
     report.total_time_s += res.time_s;
@@ -109,12 +110,13 @@ TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
 
 void PrintTspBenchTable(const TspBenchReport& report, std::ostream& out) {
   char line[200];
-  std::snprintf(line, sizeof(line), "%-10s %6s %5s %12s %12s %8s %8s\n", "instance", "n", "kind",
-                "length", "best", "gap %", "time s");
+  std::snprintf(line, sizeof(line), "%-10s %6s %5s %12s %12s %8s %8s %9s\n", "instance", "n",
+                "kind", "length", "best", "gap %", "time s", "found at");
   out << line;
   for (const auto& r : report.rows) {
-    std::snprintf(line, sizeof(line), "%-10s %6d %5s %12.0f %12.0f %8.3f %8.3f\n", r.name.c_str(),
-                  r.n, r.kind.c_str(), r.length, r.best, r.gap_pct, r.time_s);
+    std::snprintf(line, sizeof(line), "%-10s %6d %5s %12.0f %12.0f %8.3f %8.3f %9.3f\n",
+                  r.name.c_str(), r.n, r.kind.c_str(), r.length, r.best, r.gap_pct, r.time_s,
+                  r.time_to_best_s);
     out << line;
   }
   std::snprintf(line, sizeof(line), "mean gap: tsp %.3f %%, atsp %.3f %% (time limit %.2f s)\n",
@@ -133,6 +135,7 @@ nlohmann::json TspBenchToJson(const TspBenchReport& report) {
                               {"best", NumberOrNull(r.best)},
                               {"gap_pct", NumberOrNull(r.gap_pct)},
                               {"time_s", r.time_s},
+                              {"time_to_best_s", r.time_to_best_s},
                               {"iterations", r.iterations},
                               {"status", r.status}});
   }

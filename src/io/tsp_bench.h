@@ -29,6 +29,7 @@ struct TspBenchRow {
   double best = 0.0;     ///< best known length; NaN if optimal.txt does not list it
   double gap_pct = 0.0;  ///< 100 * (length - best) / best; NaN without best
   double time_s = 0.0;   ///< solve time [s], reading excluded
+  double time_to_best_s = 0.0;  ///< until the returned tour was found [s]
   int64_t iterations = 0;
   std::string status;
 };

@@ -222,6 +222,22 @@ TEST(TspTest, TimeLimitIsHonoured) {
   EXPECT_EQ(r.status, TspStatus::kTimeLimit);
   EXPECT_LT(r.time_s, 0.4);
   EXPECT_TRUE(IsPermutation(r.tour, 3000));
+  EXPECT_GT(r.time_to_best_s, 0.0);
+  EXPECT_LE(r.time_to_best_s, r.time_s);
+}
+
+TEST(TspTest, TimeToBestStopsAtTheLastImprovement) {
+  // Points on a circle: the optimum is found early and the rest of the budget is spent
+  // without improving it.
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 60; ++i) {
+    pts.emplace_back(std::cos(2 * M_PI * i / 60), std::sin(2 * M_PI * i / 60));
+  }
+  TspOptions o;
+  o.time_limit_s = 0.3;
+  const TspResult r = SolveTsp(TspInstance::FromPoints(pts), o);
+  EXPECT_NEAR(r.length, 60 * 2 * std::sin(M_PI / 60), 1e-9);
+  EXPECT_LT(r.time_to_best_s, 0.5 * r.time_s);
 }
 
 TEST(TspTest, StallLimitStops) {
