@@ -14,5 +14,6 @@ void AddPlan(CLI::App& app);
 void AddBench(CLI::App& app);
 void AddImport(CLI::App& app);
 void AddExport(CLI::App& app);
+void AddSimulate(CLI::App& app);
 
 }  // namespace asip::cli

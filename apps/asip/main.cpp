@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   asip::cli::AddGenerate(app);
   asip::cli::AddPlan(app);
   asip::cli::AddEvaluate(app);
+  asip::cli::AddSimulate(app);
   asip::cli::AddRender(app);
   asip::cli::AddImport(app);
   asip::cli::AddExport(app);

@@ -172,7 +172,7 @@ TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {
   ExpectError(Run("generate --config 5 --bogus --out " + P("g.json")), "--bogus");
   ExpectError(Run("generate --config five --out " + P("g.json")), "five");
   ExpectError(Run("generate --config 1 --out " + P("no/such/dir/g.json")), "does not exist");
-  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, render, import, export, bench, demo)");
+  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, simulate, render, import, export, bench, demo)");
   ExpectError(Run(""), "subcommand is required");
   Write("room.json", kRoom);
   ExpectError(Run("render " + P("room.json") + " --out " + P("x.pdf")),

@@ -1,0 +1,55 @@
+// asip simulate: closed-loop flight of a plan in the scene's true world (SPEC section 3,
+// asip-run/1), with the run's metrics of section 4 and a one-line summary.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "eval/run_metrics.h"
+#include "global/planner.h"
+#include "io/plan_json.h"
+#include "io/scene_json.h"
+#include "sim/mission.h"
+
+namespace asip::cli {
+
+void AddSimulate(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("simulate", "Closed-loop flight in the true world (obstacles included)");
+  struct Args {
+    std::string scene, plan, out;
+    bool no_adapt = false;
+    int max_viewpoints = -1;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
+  cmd->add_option("--plan", a->plan,
+                  "Plan to fly (asip-plan/1); default: plan the scene with asip");
+  cmd->add_flag("--no-adapt", a->no_adapt, "Hold the nominal view angle (no adaptation)");
+  cmd->add_option("--max-viewpoints", a->max_viewpoints,
+                  "Fly only the first N viewpoints (default: all)");
+  cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
+  cmd->callback([a] {
+    const Scene scene = LoadScene(a->scene);
+    const Plan plan =
+        a->plan.empty() ? PlanScene(scene, "asip", GlobalPlanOptions{}) : LoadPlan(a->plan);
+    SimOptions so;
+    so.adapt = !a->no_adapt;
+    so.max_viewpoints = a->max_viewpoints;
+    SimResult r = RunMission(scene, plan, so);
+    const RunMetrics m = FillRunMetrics(scene, &r);
+    SaveRun(r.run, a->out);
+    const double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+    std::cout << fmt::format(
+        "wrote {}: coverage {:.2f} %, length {:.1f} m, duration {:.1f} s, collisions {}, "
+        "min clearance {:.3f} m, unreachable {} of {}, wall time {:.2f} s ({:.1f}x real time)\n",
+        a->out, 100 * m.coverage, m.length_m, m.duration_s, m.collisions, m.min_clearance_m,
+        m.unreachable_viewpoints, plan.viewpoints.size(), m.wall_time_s, rtf);
+    for (const Unreachable& u : r.unreachable) {
+      std::cout << fmt::format("  viewpoint {}: {}\n", u.viewpoint, u.reason);
+    }
+  });
+}
+
+}  // namespace asip::cli

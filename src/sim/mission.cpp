@@ -1,0 +1,375 @@
+// The mission loop: per viewpoint a leg along the plan's path, MPC at the control rate, the
+// double integrator and the yaw rate limit at the physics rate, LiDAR scans into the live map.
+#include "sim/mission.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "local/bspline_optimizer.h"
+#include "sensing/voxel_map.h"
+
+namespace asip {
+
+namespace {
+
+double BoxClearance(const Vec3& p, const Box& b) {
+  const Vec3 d = (b.min - p).cwiseMax(p - b.max);
+  const Vec3 outside = d.cwiseMax(0.0);
+  const double inside = std::min(0.0, d.maxCoeff());
+  return outside.norm() + inside;
+}
+
+// Index in plan.path of each viewpoint (searched forward), -1 where it is not a vertex.
+std::vector<int> ViewpointVertices(const std::vector<Vec3>& path,
+                                   const std::vector<Viewpoint>& vps) {
+  std::vector<int> idx(vps.size(), -1);
+  size_t from = 0;
+  for (size_t i = 0; i < vps.size(); ++i) {
+    for (size_t j = from; j < path.size(); ++j) {
+      if ((path[j] - vps[i].p).norm() < 1e-3) {
+        idx[i] = static_cast<int>(j);
+        from = j + 1;
+        break;
+      }
+    }
+  }
+  return idx;
+}
+
+void CheckOptions(const SimOptions& o) {
+  const double positives[] = {
+      o.physics_hz,    o.control_hz, o.lidar_hz,     o.field_hz,          o.record_hz,
+      o.v_max,         o.a_max,      o.yaw_rate_max, o.reach_tolerance_m, o.yaw_tolerance_rad,
+      o.max_duration_s};
+  for (double v : positives) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument("simulate: rates, limits and tolerances must be positive");
+    }
+  }
+  if (o.lidar_horizontal_beams <= 0 || o.lidar_vertical_beams <= 0) {
+    throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
+  }
+}
+
+int Every(double base_hz, double hz) {
+  return std::max(1, static_cast<int>(std::lround(base_hz / hz)));
+}
+
+}  // namespace
+
+nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
+  nlohmann::ordered_json j;
+  j["physics_hz"] = o.physics_hz;
+  j["control_hz"] = o.control_hz;
+  j["lidar_hz"] = o.lidar_hz;
+  j["field_hz"] = o.field_hz;
+  j["record_hz"] = o.record_hz;
+  j["lidar_horizontal_beams"] = o.lidar_horizontal_beams;
+  j["lidar_vertical_beams"] = o.lidar_vertical_beams;
+  j["lidar_insert_range_m"] = o.lidar_insert_range_m;
+  j["uav_radius_m"] = o.uav_radius_m;
+  j["v_max"] = o.v_max;
+  j["a_max"] = o.a_max;
+  j["yaw_rate_max"] = o.yaw_rate_max;
+  j["reach_tolerance_m"] = o.reach_tolerance_m;
+  j["yaw_tolerance_rad"] = o.yaw_tolerance_rad;
+  j["replan_after_s"] = o.replan_after_s;
+  j["give_up_after_s"] = o.give_up_after_s;
+  j["max_duration_s"] = o.max_duration_s;
+  j["max_viewpoints"] = o.max_viewpoints;
+  j["adapt"] = o.adapt;
+  j["guide_margin_m"] = o.guide_margin_m;
+  j["mpc"] = {{"horizon", o.mpc.horizon},
+              {"safety_margin", o.mpc.safety_margin},
+              {"obstacle_radius", o.mpc.obstacle_radius},
+              {"position_weight", o.mpc.position_weight},
+              {"velocity_weight", o.mpc.velocity_weight},
+              {"input_weight", o.mpc.input_weight}};
+  j["follow"] = {{"v_ref", o.follow.v_ref}, {"a_ref", o.follow.a_ref}};
+  j["map"] = VoxelMapOptionsToJson(o.map);
+  return j;
+}
+
+double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p) {
+  double c = solids.InsideSolid(Xy(p)) ? 0.0 : solids.Clearance(Xy(p));
+  if (p.z() < 0 || p.z() > truth.wall_height) c = 0.0;
+  for (const Box& b : truth.obstacles) c = std::min(c, BoxClearance(p, b));
+  return c;
+}
+
+namespace {
+
+// Everything that changes while flying, with the per-step work.
+class Flight {
+ public:
+  Flight(const Scene& truth, const SimOptions& o)
+      : truth_(truth),
+        o_(o),
+        world_(BuildSensorWorld(truth, WorldKind::kTrue)),
+        solids_(truth),
+        map_(MakeSceneMap(truth, MapOptions(o))),
+        obstacles_(MakeSceneMap(truth, MapOptions(o))),
+        hits_(MakeSceneMap(truth, MapOptions(o))),
+        field_(truth, obstacles_, o.field),
+        mpc_(MpcOpts(o)) {
+    map_.SeedFromScene(truth);
+    obstacles_.SeedFromScene(truth);
+    lidar_.horizontal_beams = o.lidar_horizontal_beams;
+    lidar_.vertical_beams = o.lidar_vertical_beams;
+    phys_dt_ = 1.0 / o.physics_hz;
+    ctrl_every_ = Every(o.physics_hz, o.control_hz);
+    lidar_every_ = Every(o.physics_hz, o.lidar_hz);
+    field_every_ = Every(o.physics_hz, o.field_hz);
+    record_every_ = Every(o.physics_hz, o.record_hz);
+    p_ = StartOf(truth);
+    result_.min_clearance_m = std::numeric_limits<double>::infinity();
+    Sense();
+    field_.Update(p_);
+    Record();
+  }
+
+  static VoxelMapOptions MapOptions(const SimOptions& o) {
+    VoxelMapOptions m = o.map;
+    m.insert_max_range_m = o.lidar_insert_range_m;
+    return m;
+  }
+  static MpcOptions MpcOpts(const SimOptions& o) {
+    MpcOptions m = o.mpc;
+    m.dt = 1.0 / o.control_hz;
+    m.v_max = o.v_max;
+    m.a_max = o.a_max;
+    m.uav_radius = o.uav_radius_m;
+    m.voxel_size = o.map.resolution_m;
+    return m;
+  }
+
+  // Flies toward viewpoint vp along `leg`; returns "" when reached, else the reason to skip.
+  std::string FlyLeg(const Viewpoint& vp, std::vector<Vec3> leg) {
+    PathFollower follow(Guide(leg), o_.follow);
+    double best = std::numeric_limits<double>::infinity();
+    double last_progress = t_;
+    bool replanned = false;
+    int braking_run = 0;
+    Vec3 a = Vec3::Zero();
+    for (;;) {
+      if (t_ >= o_.max_duration_s) {
+        result_.timed_out = true;
+        return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
+      }
+      if (step_ % ctrl_every_ == 0) {
+        if (AnyOccupiedWithin(hits_, vp.p, o_.uav_radius_m)) {
+          return fmt::format("inside an obstacle seen by the LiDAR (a return within {:g} m)",
+                             o_.uav_radius_m);
+        }
+        follow.Advance(p_);
+        const double remaining = follow.Remaining(p_);
+        if (remaining < best - o_.progress_step_m) {
+          best = remaining;
+          last_progress = t_;
+          replanned = false;
+        }
+        if (t_ - last_progress > o_.give_up_after_s) {
+          // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
+          const bool hidden = map_.State(vp.p) != VoxelState::kFree &&
+                              map_.FirstOccupied(p_, vp.p).has_value() &&
+                              AnyOccupiedWithin(hits_, vp.p, o_.inside_probe_m);
+          return fmt::format("{}no progress for {:g} s",
+                             hidden ? "inside an obstacle seen by the LiDAR: " : "",
+                             o_.give_up_after_s);
+        }
+        if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run >= 5) {
+          std::vector<Vec3> rest = {p_};
+          for (const Vec3& q : follow.PointsAhead()) rest.push_back(q);
+          follow = PathFollower(Guide(rest), o_.follow);
+          mpc_.Reset();
+          replanned = true;
+          braking_run = 0;
+          ++result_.replans;
+        }
+        const std::vector<MpcState> ref =
+            follow.Reference(mpc_.options().horizon, mpc_.options().dt);
+        const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
+        ++result_.mpc_solves;
+        a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
+        if (sol.status == MpcStatus::kBraking) {
+          ++result_.mpc_braking;
+          ++braking_run;
+        } else {
+          braking_run = 0;
+        }
+        const bool stuck = t_ - last_progress > o_.replan_after_s + 1.0;
+        a = Guard(a, ref[1].v, sol.status == MpcStatus::kBraking || stuck);
+      }
+      Step(a, vp.yaw);
+      if ((p_ - vp.p).norm() <= o_.reach_tolerance_m &&
+          std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) {
+        result_.run.visits.push_back({vp.id, t_, yaw_});
+        return "";
+      }
+    }
+  }
+
+  SimResult Finish() {
+    if (step_ % record_every_ != 0) Record();
+    if (!std::isfinite(result_.min_clearance_m)) result_.min_clearance_m = 0.0;
+    result_.sim_time_s = t_;
+    return std::move(result_);
+  }
+
+  const Vec3& position() const { return p_; }
+
+ private:
+  // The collision-free polyline through `waypoints` on the live map, or the waypoints
+  // themselves when the grid search finds none (the MPC still keeps clear).
+  std::vector<Vec3> Guide(const std::vector<Vec3>& waypoints) {
+    if (waypoints.size() < 2) return waypoints;
+    BsplineOptimizerOptions bo;
+    bo.uav_radius = o_.uav_radius_m;
+    bo.safety_margin = o_.guide_margin_m;
+    bo.search.z_max = truth_.wall_height - 0.3;
+    std::vector<Vec3> guide = BuildGuidePath(waypoints, field_, bo);
+    if (guide.size() < 2) {  // in a tight spot: any path that keeps the radius
+      bo.safety_margin = 0.0;
+      guide = BuildGuidePath(waypoints, field_, bo);
+    }
+    return guide.size() >= 2 ? guide : waypoints;
+  }
+
+  // Safety layer over the MPC. Within the radius plus a voxel of what the map knows (plus
+  // another voxel when the MPC found nothing feasible or makes no progress): slide out along the
+  // reference direction with its component into the obstacle removed, pushed away along the
+  // distance gradient. Otherwise full braking when the next control period's motion would come that
+  // close.
+  Vec3 Guard(const Vec3& a, const Vec3& ref_velocity, bool mpc_stuck) {
+    const double tc = mpc_.options().dt;
+    const double keep = o_.uav_radius_m + o_.map.resolution_m;
+    Vec3 grad;
+    const double d_now = field_.Distance(p_, &grad);
+    const double recover_below = mpc_stuck ? keep + o_.map.resolution_m : keep;
+    if (d_now < recover_below && grad.norm() > 1e-6) {
+      ++result_.guard_brakes;
+      const Vec3 g = grad.normalized();
+      Vec3 along = ref_velocity;
+      if (along.dot(g) < 0) along -= along.dot(g) * g;
+      const Vec3 slide = along.norm() > 1e-6 ? Vec3(0.3 * along.normalized()) : Vec3::Zero();
+      const Vec3 v_des = slide + 0.2 * g;
+      return ((v_des - v_) / tc).cwiseMax(-o_.a_max).cwiseMin(o_.a_max);
+    }
+    const Vec3 next = p_ + v_ * tc + 0.5 * a * tc * tc;
+    if (field_.SegmentFree(p_, next, keep)) return a;
+    ++result_.guard_brakes;
+    return BrakingInputs(v_, 1, tc, o_.a_max).front();
+  }
+
+  void Step(const Vec3& a, double yaw_goal) {
+    p_ += v_ * phys_dt_ + 0.5 * a * phys_dt_ * phys_dt_;
+    v_ += a * phys_dt_;
+    const double dyaw = WrapAngle(yaw_goal - yaw_);
+    const double max_step = o_.yaw_rate_max * phys_dt_;
+    yaw_ = WrapAngle(yaw_ + std::clamp(dyaw, -max_step, max_step));
+    ++step_;
+    t_ = step_ * phys_dt_;
+    const double c = TrueClearance(truth_, solids_, p_);
+    result_.min_clearance_m = std::min(result_.min_clearance_m, c);
+    const bool contact = c < o_.uav_radius_m;
+    if (contact && !in_contact_) ++result_.collisions;
+    in_contact_ = contact;
+    if (step_ % lidar_every_ == 0) Sense();
+    if (step_ % field_every_ == 0) field_.Update(p_);
+    if (step_ % record_every_ == 0) Record();
+  }
+
+  // One scan into the live map; its returns also into the obstacle map, where they stay: a
+  // static world's surfaces are not erased by later rays grazing past them.
+  void Sense() {
+    const Scan scan = SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_);
+    map_.InsertScan(scan);
+    for (size_t i = 0; i < scan.points.size(); ++i) {
+      if (!scan.hit[i]) continue;
+      const Vec3i idx = obstacles_.IndexOf(scan.points[i]);
+      hits_.SetLogOdds(idx, 100.0f);
+      // A return the reference map does not explain is dilated by a voxel sideways and
+      // downward (not upward, which would close the gap over a box): the sparse beams leave
+      // gaps (edges of box tops) that must not look free.
+      const bool known = field_.ReferenceDistance(scan.points[i]) < o_.map.resolution_m;
+      const int r = known ? 0 : 1;
+      for (int dz = -r; dz <= 0; ++dz) {
+        for (int dy = -r; dy <= r; ++dy) {
+          for (int dx = -r; dx <= r; ++dx) obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
+        }
+      }
+    }
+  }
+  void Record() { result_.run.trajectory.push_back({t_, p_, v_, yaw_}); }
+
+  const Scene& truth_;
+  const SimOptions& o_;
+  RayCaster world_;
+  Solids solids_;
+  LidarModel lidar_;
+  VoxelMap map_;        // log-odds map of the LiDAR (SPEC section 6)
+  VoxelMap obstacles_;  // reference walls and every LiDAR return so far: what the planners avoid
+  VoxelMap hits_;       // LiDAR returns only (no reference walls): what the LiDAR revealed
+  VoxelMapField field_;
+  MpcController mpc_;
+  double phys_dt_ = 0.02;
+  int ctrl_every_ = 5, lidar_every_ = 5, field_every_ = 10, record_every_ = 5;
+  int64_t step_ = 0;
+  double t_ = 0.0;
+  Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero();
+  double yaw_ = 0.0;
+  bool in_contact_ = false;
+  SimResult result_;
+};
+
+}  // namespace
+
+SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& options) {
+  CheckOptions(options);
+  const auto wall_start = std::chrono::steady_clock::now();
+  Flight flight(truth, options);
+  std::vector<Vec3> path = plan.path;
+  const std::vector<int> at = ViewpointVertices(path, plan.viewpoints);
+  std::vector<Unreachable> unreachable;
+  size_t n = plan.viewpoints.size();
+  if (options.max_viewpoints >= 0) n = std::min(n, static_cast<size_t>(options.max_viewpoints));
+  int prev_vertex = -1;
+  for (size_t i = 0; i < n; ++i) {
+    const Viewpoint& vp = plan.viewpoints[i];
+    std::vector<Vec3> leg = {flight.position()};
+    if (at[i] >= 0) {
+      for (int j = std::max(prev_vertex + 1, 0); j <= at[i]; ++j) leg.push_back(path[j]);
+      prev_vertex = at[i];
+    } else {
+      leg.push_back(vp.p);
+    }
+    const std::string reason = flight.FlyLeg(vp, leg);
+    if (!reason.empty()) unreachable.push_back({vp.id, reason});
+  }
+  SimResult r = flight.Finish();
+  r.unreachable = std::move(unreachable);
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  Run& run = r.run;
+  run.settings = plan.settings;
+  run.settings["uav"]["radius_m"] = options.uav_radius_m;
+  run.settings["adapt"] = options.adapt;
+  run.settings["sim"] = SimOptionsToJson(options);
+  run.plan = plan;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Unreachable& u : r.unreachable)
+    list.push_back({{"id", u.viewpoint}, {"reason", u.reason}});
+  run.metrics["duration_s"] = r.sim_time_s;
+  run.metrics["collisions"] = r.collisions;
+  run.metrics["min_clearance_m"] = r.min_clearance_m;
+  run.metrics["unreachable_viewpoints"] = list;
+  run.metrics["wall_time_s"] = r.wall_time_s;
+  return r;
+}
+
+}  // namespace asip

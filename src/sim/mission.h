@@ -1,0 +1,83 @@
+// The mission simulator: closed-loop flight of a global plan in the true world, with the
+// LiDAR and the live voxel map in the loop, the MPC tracking the plan's path at 10 Hz.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "local/mpc.h"
+#include "sensing/lidar.h"
+#include "sensing/voxel_map.h"
+#include "sim/map_field.h"
+#include "sim/path_follow.h"
+#include "world/plan.h"
+#include "world/scene.h"
+
+namespace asip {
+
+struct SimOptions {
+  double physics_hz = 50.0;            ///< double-integrator integration rate [Hz]
+  double control_hz = 10.0;            ///< MPC rate; its step is the MPC dt [Hz]
+  double lidar_hz = 10.0;              ///< LiDAR scans inserted into the map [Hz]
+  double field_hz = 5.0;               ///< distance window recomputations [Hz]
+  double record_hz = 10.0;             ///< trajectory samples written to the run [Hz]
+  int lidar_horizontal_beams = 90;     ///< beams per ring (reduced from the Mid-360's for speed)
+  int lidar_vertical_beams = 16;       ///< rings between the model's elevation limits
+  double lidar_insert_range_m = 10.0;  ///< returns beyond it are inserted as free up to it [m]
+  double uav_radius_m = 0.3;           ///< clearance below which a step is a collision [m]
+  double v_max = 1.0;                  ///< speed limit [m/s]
+  double a_max = 1.0;                  ///< acceleration limit per axis [m/s^2]
+  double yaw_rate_max = 0.8;           ///< yaw rate limit [rad/s]
+  double reach_tolerance_m = 0.3;      ///< a viewpoint is reached within this distance [m]
+  double yaw_tolerance_rad = 0.2;  ///< ... and with the yaw within this of the planned one [rad]
+  double replan_after_s = 3.0;     ///< no progress this long: re-plan the leg on the live map [s]
+  double give_up_after_s = 10.0;   ///< no progress this long: skip the viewpoint [s]
+  double inside_probe_m = 1.0;   ///< a stalled goal with occupied voxels this near is "inside" [m]
+  double progress_step_m = 0.1;  ///< a decrease of the distance left that counts as progress [m]
+  double max_duration_s = 7200.0;  ///< simulated time limit of the whole mission [s]
+  int max_viewpoints = -1;         ///< fly only the first this many viewpoints; < 0: all
+  bool adapt = true;               ///< adaptive view angle (recorded only; nominal yaw flown)
+  double guide_margin_m = 0.15;    ///< guide paths keep uav_radius + this from the live map [m]
+  MpcOptions mpc;                  ///< the tracking MPC (v_max, a_max, radius set from above)
+  FollowOptions follow;            ///< the reference along the path
+  MapFieldOptions field;           ///< the live map's distance window
+  VoxelMapOptions map;             ///< the live occupancy map
+};
+
+nlohmann::ordered_json SimOptionsToJson(const SimOptions& o);
+
+/// A planned viewpoint the mission skipped, and why.
+struct Unreachable {
+  int viewpoint = 0;  ///< plan viewpoint id
+  std::string reason;
+};
+
+struct SimResult {
+  /// settings (the plan's, plus "sim"), the plan, trajectory, visits, and metrics the
+  /// simulator knows itself: duration_s, collisions, min_clearance_m, unreachable_viewpoints
+  /// (array of {id, reason}), wall_time_s. Coverage and the rest are evaluation's job.
+  Run run;
+  std::vector<Unreachable> unreachable;
+  int collisions = 0;            ///< entries into true clearance < uav_radius_m, every step
+  double min_clearance_m = 0.0;  ///< smallest true clearance over all physics steps [m]
+  double sim_time_s = 0.0;       ///< simulated duration [s]
+  double wall_time_s = 0.0;      ///< computation time [s]
+  int mpc_solves = 0;
+  int mpc_braking = 0;     ///< solves that ended in full braking
+  int replans = 0;         ///< legs re-planned on the live map
+  int guard_brakes = 0;    ///< steps where the safety guard overrode the MPC
+  bool timed_out = false;  ///< max_duration_s reached
+};
+
+/// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below
+/// the floor or above the ceiling [m].
+double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p);
+
+/// Flies `plan` in `truth` (walls and hidden obstacles). The map starts seeded with the
+/// reference walls; obstacles become known only through the LiDAR. Viewpoints are taken in
+/// plan order; one that the live map shows inside or too near an obstacle, or toward which
+/// no progress is made for give_up_after_s, is skipped and listed with its reason.
+/// @throws std::invalid_argument for non-positive rates or limits.
+SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& options = {});
+
+}  // namespace asip

@@ -1,0 +1,103 @@
+// Polyline following for the MPC: projection, corner speeds, reference sampling.
+#include "sim/path_follow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace asip {
+
+PathFollower::PathFollower(std::vector<Vec3> polyline, const FollowOptions& options)
+    : opts_(options) {
+  if (polyline.empty()) throw std::invalid_argument("PathFollower: empty polyline");
+  for (const Vec3& p : polyline) {
+    if (pts_.empty() || (p - pts_.back()).norm() > 1e-9) pts_.push_back(p);
+  }
+  arc_.assign(pts_.size(), 0.0);
+  for (size_t i = 1; i < pts_.size(); ++i) arc_[i] = arc_[i - 1] + (pts_[i] - pts_[i - 1]).norm();
+  vertex_speed_.assign(pts_.size(), opts_.v_ref);
+  vertex_speed_.back() = 0.0;
+  for (size_t i = 1; i + 1 < pts_.size(); ++i) {
+    const Vec3 a = (pts_[i] - pts_[i - 1]).normalized();
+    const Vec3 b = (pts_[i + 1] - pts_[i]).normalized();
+    const double c = a.dot(b);  // cosine of the turn
+    vertex_speed_[i] = std::max(opts_.corner_speed_min, opts_.v_ref * std::max(0.0, c));
+  }
+}
+
+int PathFollower::SegmentOf(double s) const {
+  const auto it = std::upper_bound(arc_.begin(), arc_.end(), s);
+  const int i = static_cast<int>(it - arc_.begin()) - 1;
+  return std::clamp(i, 0, std::max(0, static_cast<int>(pts_.size()) - 2));
+}
+
+Vec3 PathFollower::PointAt(double s) const {
+  if (pts_.size() == 1) return pts_.front();
+  s = std::clamp(s, 0.0, length());
+  const int i = SegmentOf(s);
+  const double len = arc_[i + 1] - arc_[i];
+  const double u = len > 0 ? (s - arc_[i]) / len : 0.0;
+  return pts_[i] + u * (pts_[i + 1] - pts_[i]);
+}
+
+double PathFollower::SpeedAt(double s) const {
+  // Limited by every vertex ahead within stopping reach: v^2 <= v_i^2 + 2 a (s_i - s).
+  double v = opts_.v_ref;
+  for (size_t i = static_cast<size_t>(SegmentOf(s)) + 1; i < pts_.size(); ++i) {
+    const double d = arc_[i] - s;
+    if (d < 0) continue;
+    v = std::min(v, std::sqrt(vertex_speed_[i] * vertex_speed_[i] + 2.0 * opts_.a_ref * d));
+    if (d > opts_.v_ref * opts_.v_ref / (2.0 * opts_.a_ref)) break;
+  }
+  return v;
+}
+
+void PathFollower::Advance(const Vec3& p) {
+  if (pts_.size() == 1) return;
+  double best_d = (PointAt(s_) - p).squaredNorm();
+  double best_s = s_;
+  const double s_max = s_ + opts_.lookahead_m;
+  for (int i = SegmentOf(s_); i + 1 < static_cast<int>(pts_.size()) && arc_[i] <= s_max; ++i) {
+    const Vec3 a = pts_[i];
+    const Vec3 ab = pts_[i + 1] - a;
+    const double len2 = ab.squaredNorm();
+    double u = len2 > 0 ? (p - a).dot(ab) / len2 : 0.0;
+    u = std::clamp(u, 0.0, 1.0);
+    const double s = std::min(arc_[i] + u * std::sqrt(len2), s_max);
+    if (s < s_) continue;
+    const double d = (PointAt(s) - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best_s = s;
+    }
+  }
+  s_ = best_s;
+}
+
+double PathFollower::Remaining(const Vec3& p) const {
+  return (p - PointAt(s_)).norm() + (length() - s_);
+}
+
+std::vector<MpcState> PathFollower::Reference(int horizon, double dt) const {
+  std::vector<MpcState> ref(static_cast<size_t>(horizon) + 1);
+  double s = s_;
+  for (int k = 0; k <= horizon; ++k) {
+    const double v = s >= length() ? 0.0 : SpeedAt(s);
+    ref[k].p = PointAt(s);
+    const Vec3 ahead = PointAt(std::min(length(), s + 0.05)) - ref[k].p;
+    ref[k].v = ahead.norm() > 1e-9 ? Vec3(ahead.normalized() * v) : Vec3::Zero();
+    s = std::min(length(), s + v * dt);
+  }
+  return ref;
+}
+
+std::vector<Vec3> PathFollower::PointsAhead() const {
+  std::vector<Vec3> out;
+  for (size_t i = 0; i < pts_.size(); ++i) {
+    if (arc_[i] > s_ + 1e-9) out.push_back(pts_[i]);
+  }
+  if (out.empty()) out.push_back(pts_.back());
+  return out;
+}
+
+}  // namespace asip

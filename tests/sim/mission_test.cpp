@@ -1,0 +1,133 @@
+// Mission simulator: hidden boxes on the path are avoided with zero collisions, viewpoints are
+// reached, a viewpoint inside a hidden box is skipped with its reason, generated scenes fly.
+#include "sim/mission.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "global/planner.h"
+#include "sim/path_follow.h"
+#include "world/generator.h"
+
+namespace asip {
+namespace {
+
+Scene Room(double w, double h) {
+  Scene s;
+  s.wall_height = 3.0;
+  s.boundary = {Vec2(0, 0), Vec2(w, 0), Vec2(w, h), Vec2(0, h)};
+  s.start = Vec3(1.0, h / 2, 1.0);
+  s.has_start = true;
+  return s;
+}
+
+Plan StraightPlan(const Vec3& start, const std::vector<Viewpoint>& vps) {
+  Plan plan;
+  plan.method = "test";
+  plan.path.push_back(start);
+  for (const Viewpoint& v : vps) {
+    plan.viewpoints.push_back(v);
+    plan.path.push_back(v.p);
+  }
+  return plan;
+}
+
+Viewpoint Vp(int id, const Vec3& p, double yaw) {
+  Viewpoint v;
+  v.id = id;
+  v.p = p;
+  v.yaw = yaw;
+  return v;
+}
+
+TEST(PathFollower, ProjectsMonotonicallyAndComesToRest) {
+  PathFollower f({Vec3(0, 0, 1), Vec3(4, 0, 1), Vec3(4, 3, 1)});
+  EXPECT_DOUBLE_EQ(f.length(), 7.0);
+  f.Advance(Vec3(2, 0.5, 1));
+  EXPECT_NEAR(f.progress(), 2.0, 1e-9);
+  EXPECT_NEAR(f.Remaining(Vec3(2, 0.5, 1)), 0.5 + 5.0, 1e-9);
+  f.Advance(Vec3(1, 0, 1));  // behind: the projection does not go back
+  EXPECT_NEAR(f.progress(), 2.0, 1e-9);
+  const auto ref = f.Reference(20, 0.1);
+  ASSERT_EQ(ref.size(), 21u);
+  for (size_t k = 1; k < ref.size(); ++k) EXPECT_LE(ref[k].v.norm(), 0.9 + 1e-9);
+  f.Advance(Vec3(4, 3, 1));  // 5 m ahead: only as far as the 2 m look-ahead
+  EXPECT_NEAR(f.progress(), 4.0, 1e-9);
+  f.Advance(Vec3(4, 3, 1));
+  EXPECT_NEAR(f.progress(), 6.0, 1e-9);
+  f.Advance(Vec3(4, 3, 1));
+  EXPECT_NEAR(f.progress(), 7.0, 1e-9);
+  EXPECT_NEAR(f.Reference(5, 0.1).back().v.norm(), 0.0, 1e-12);
+}
+
+TEST(Mission, HiddenBoxOnThePathIsAvoidedAndViewpointsReached) {
+  Scene s = Room(12, 6);
+  s.obstacles.push_back({Vec3(5.0, 2.4, 0.0), Vec3(6.0, 3.6, 2.0)});
+  const Plan plan = StraightPlan(s.start, {Vp(0, Vec3(3, 3, 1), 0.0), Vp(1, Vec3(10, 3, 1), 1.0),
+                                           Vp(2, Vec3(10, 1.5, 1), -1.5)});
+  const SimResult r = RunMission(s, plan);
+  EXPECT_TRUE(r.unreachable.empty()) << r.unreachable.front().reason;
+  ASSERT_EQ(r.run.visits.size(), 3u);
+  EXPECT_EQ(r.run.visits[1].viewpoint, 1);
+  EXPECT_NEAR(r.run.visits[2].yaw, -1.5, 0.2);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(r.min_clearance_m, 0.3);
+  EXPECT_FALSE(r.timed_out);
+  // The trajectory went around the box, and obeys the speed limit.
+  bool beside = false;
+  for (const TrajectorySample& ts : r.run.trajectory) {
+    EXPECT_LE(ts.v.norm(), 1.0 + 1e-6);
+    if (ts.p.x() > 5.0 && ts.p.x() < 6.0) beside = true;
+  }
+  EXPECT_TRUE(beside);
+  EXPECT_EQ(r.run.metrics["collisions"], 0);
+  EXPECT_TRUE(r.run.metrics["unreachable_viewpoints"].empty());
+}
+
+TEST(Mission, ViewpointInsideHiddenBoxIsSkippedWithItsReason) {
+  Scene s = Room(12, 6);
+  s.obstacles.push_back({Vec3(5.0, 2.0, 0.0), Vec3(7.0, 4.0, 2.5)});
+  const Plan plan = StraightPlan(s.start, {Vp(0, Vec3(6, 3, 1), 0.0), Vp(1, Vec3(10, 3, 1), 0.0)});
+  SimOptions o;
+  const SimResult r = RunMission(s, plan, o);
+  ASSERT_EQ(r.unreachable.size(), 1u);
+  EXPECT_EQ(r.unreachable[0].viewpoint, 0);
+  EXPECT_NE(r.unreachable[0].reason.find("obstacle"), std::string::npos) << r.unreachable[0].reason;
+  ASSERT_EQ(r.run.visits.size(), 1u);
+  EXPECT_EQ(r.run.visits[0].viewpoint, 1);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(r.min_clearance_m, 0.3);
+  const auto& list = r.run.metrics["unreachable_viewpoints"];
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list[0]["id"], 0);
+}
+
+TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
+  GeneratorOptions g;
+  g.config = 1;
+  g.seed = 3;
+  g.obstacles = 3;
+  const Scene s = GenerateScene(g);
+  const Plan plan = PlanScene(s, "asip", GlobalPlanOptions{});
+  const SimResult r = RunMission(s, plan);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(r.min_clearance_m, 0.3);
+  EXPECT_FALSE(r.timed_out);
+  const size_t n = plan.viewpoints.size();
+  EXPECT_EQ(r.run.visits.size() + r.unreachable.size(), n);
+  EXPECT_GE(r.run.visits.size(), n * 9 / 10);
+  for (const Unreachable& u : r.unreachable) {
+    EXPECT_NE(u.reason.find("obstacle"), std::string::npos) << u.viewpoint << ": " << u.reason;
+  }
+  EXPECT_GT(r.sim_time_s / r.wall_time_s, 5.0) << "real-time factor";
+}
+
+TEST(Mission, BadOptionsThrow) {
+  SimOptions o;
+  o.physics_hz = 0;
+  EXPECT_THROW(RunMission(Room(5, 5), Plan{}, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace asip
