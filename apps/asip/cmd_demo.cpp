@@ -9,10 +9,12 @@
 
 #include "commands.h"
 #include "eval/evaluate.h"
+#include "eval/run_metrics.h"
 #include "global/planner.h"
 #include "io/figure.h"
 #include "io/plan_json.h"
 #include "io/scene_json.h"
+#include "sim/mission.h"
 #include "world/generator.h"
 
 namespace asip::cli {
@@ -44,6 +46,17 @@ void AddDemo(CLI::App& app) {
     const std::string fig = *out + "/plan.svg";
     WriteFigure(fig, scene, &drawn, eval, "asip demo: global plan (asip method)");
     const PlanMetrics pm = EvaluatePlan(scene, plan, eval);
+    // Closed-loop flight in the true world, hidden obstacles included.
+    std::cerr << fmt::format("asip demo: planned {} viewpoints; flying them in the simulator "
+                             "(about half a minute) ...\n",
+                             plan.viewpoints.size());
+    SimResult sim = RunMission(scene, plan, SimOptions{});
+    const RunMetrics rm = FillRunMetrics(scene, &sim);
+    const std::string run_path = *out + "/run.json";
+    SaveRun(sim.run, run_path);
+    const PlanOrRun flown = sim.run;
+    const std::string run_fig = *out + "/run.svg";
+    WriteFigure(run_fig, scene, &flown, eval, "asip demo: flown trajectory (true world)");
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << fmt::format(
@@ -54,13 +67,16 @@ void AddDemo(CLI::App& app) {
         "  coverage       {:.2f} % (reference map, recomputed by the evaluator)\n"
         "  length         {:.1f} m\n"
         "  mean |dyaw|    {:.3f} rad\n"
-        "  figures        {}/scene.svg, {}\n"
-        "  total time     {:.2f} s\n"
-        "(the closed-loop flight joins the demo when it lands)\n",
+        "  flight         {}: coverage {:.2f} % (true world), {:.1f} m in {:.0f} s,\n"
+        "                 {} collisions, min clearance {:.2f} m, {} viewpoints skipped\n"
+        "  figures        {}/scene.svg, {}, {}\n"
+        "  total time     {:.2f} s\n",
         scene_path, scene.walls.size(), scene.obstacles.size(), map.surface.faces.size(),
         map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path,
         pm.n_viewpoints, plan.clusters.size(), plan.metrics["plan_time_s"].get<double>(),
-        100 * pm.coverage, pm.length_m, pm.mean_abs_dyaw_rad, *out, fig, secs);
+        100 * pm.coverage, pm.length_m, pm.mean_abs_dyaw_rad, run_path, 100 * rm.coverage,
+        rm.length_m, rm.duration_s, rm.collisions, rm.min_clearance_m,
+        rm.unreachable_viewpoints, *out, fig, run_fig, secs);
   });
 }
 

@@ -259,6 +259,9 @@ TEST_F(Cli, DemoWritesItsFiles) {
   EXPECT_TRUE(fs::exists(P("demo/scene.svg")));
   EXPECT_TRUE(fs::exists(P("demo/plan.json")));
   EXPECT_TRUE(fs::exists(P("demo/plan.svg")));
+  EXPECT_TRUE(fs::exists(P("demo/run.json")));
+  EXPECT_TRUE(fs::exists(P("demo/run.svg")));
+  EXPECT_NE(r.out.find(" 0 collisions"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("coverage       "), std::string::npos);
 }
 
