@@ -101,44 +101,34 @@ class AsymmetricSearch {
       best_ = tour_.order();
       return stats;
     }
-    double len = ClosedLength(cost_, tour_.order());
-    double best_len = len;
-    best_ = tour_.order();
     // Threshold accepting: the current tour may be this much longer than the last one.
     double nearest = 0.0;
     for (int v = 0; v < n_; ++v) nearest += c(v, cand_.out[v][0]);
     const double threshold = opts_.accept_worse * nearest / n_;
-    int64_t stall = 0;
     const int max_l = std::max(1, std::min(max_kick_, (n_ - 2) / 2));
-    while (!limits.ShouldStop(stats.iterations, stall, &stats.status)) {
-      ++stats.iterations;
-      log_.clear();
-      const double kick = Kick(max_l);
-      LocalSearch(nullptr);
-      const double new_len = len + kick - gain_;
-      if (new_len < best_len - eps_) {
-        len = best_len = new_len;
-        best_ = tour_.order();
-        stats.best_at = std::chrono::steady_clock::now();
-        stall = 0;
-      } else if (new_len <= len + eps_ + threshold) {
-        len = new_len;
-        ++stall;
-      } else {
-        while (!log_.empty()) {
-          const Swap s = log_.back();
-          log_.pop_back();
-          if (s.lb < 0) {
-            tour_.Reverse(s.i, s.la);
-          } else {
-            tour_.SwapAdjacent(s.i, s.lb, s.la);
-          }
+    auto undo = [&] {
+      while (!log_.empty()) {
+        const Swap s = log_.back();
+        log_.pop_back();
+        if (s.lb < 0) {
+          tour_.Reverse(s.i, s.la);
+        } else {
+          tour_.SwapAdjacent(s.i, s.lb, s.la);
         }
-        dirty_ = true;
-        ++stall;
       }
-    }
-    return stats;
+      dirty_ = true;
+    };
+    return IterateKicks(
+        ClosedLength(cost_, tour_.order()), threshold, eps_, limits, &best_,
+        [&] {
+          log_.clear();
+          return Kick(max_l);
+        },
+        [&] {
+          LocalSearch(nullptr);
+          return gain_;
+        },
+        undo, [&] { return tour_.order(); });
   }
 
   std::vector<int> order() const { return best_; }

@@ -97,6 +97,39 @@ struct SearchStats {
   std::chrono::steady_clock::time_point best_at = std::chrono::steady_clock::now();
 };
 
+/// The iterated local search both move sets share: from a locally optimal tour of length
+/// `len`, repeat kick + local search; keep a shorter tour (recorded in *best), keep an equal or
+/// at most `threshold` longer one (threshold accepting, to drift along plateaus), else undo.
+/// kick() perturbs and returns the length change, search() runs the local search and returns
+/// its gain, undo() reverts both, order() is the current tour.
+template <typename Kick, typename Search, typename UndoFn, typename Order>
+SearchStats IterateKicks(double len, double threshold, double eps, const SearchLimits& limits,
+                         std::vector<int>* best, Kick kick, Search search, UndoFn undo,
+                         Order order) {
+  SearchStats stats;
+  double best_len = len;
+  *best = order();
+  int64_t stall = 0;
+  while (!limits.ShouldStop(stats.iterations, stall, &stats.status)) {
+    ++stats.iterations;
+    const double delta = kick();
+    const double new_len = len + delta - search();
+    if (new_len < best_len - eps) {
+      len = best_len = new_len;
+      *best = order();
+      stats.best_at = std::chrono::steady_clock::now();
+      stall = 0;
+    } else if (new_len <= len + eps + threshold) {
+      len = new_len;
+      ++stall;
+    } else {
+      undo();
+      ++stall;
+    }
+  }
+  return stats;
+}
+
 /// Improves the closed tour `order` (a permutation of 0..cost.size()-1) in place; symmetric costs.
 SearchStats IteratedSymmetricSearch(const CostView& cost, const Candidates& cand,
                                     const TspOptions& opts, const SearchLimits& limits,

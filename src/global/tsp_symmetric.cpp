@@ -98,34 +98,21 @@ class SymmetricSearch {
       best_ = tour_.order();
       return stats;
     }
-    double len = ClosedLength(cost_, tour_.order());
-    double best_len = len;
-    best_ = tour_.order();
     double nearest = 0.0;
     for (int v = 0; v < n_; ++v) nearest += d(v, cand_.out[v][0]);
     const double threshold = opts_.accept_worse * nearest / n_;
-    int64_t stall = 0;
     const int max_l = std::max(1, std::min(opts_.kick_max_segment, (n_ - 2) / 2));
-    while (!limits.ShouldStop(stats.iterations, stall, &stats.status)) {
-      ++stats.iterations;
-      log_.clear();
-      const double kick = Kick(max_l);
-      LocalSearch(nullptr);
-      const double new_len = len + kick - gain_;
-      if (new_len < best_len - eps_) {
-        len = best_len = new_len;
-        best_ = tour_.order();
-        stats.best_at = std::chrono::steady_clock::now();
-        stall = 0;
-      } else if (new_len <= len + eps_ + threshold) {
-        len = new_len;  // equal or slightly longer: keep it, to drift along plateaus
-        ++stall;
-      } else {
-        Undo();
-        ++stall;
-      }
-    }
-    return stats;
+    return IterateKicks(
+        ClosedLength(cost_, tour_.order()), threshold, eps_, limits, &best_,
+        [&] {
+          log_.clear();
+          return Kick(max_l);
+        },
+        [&] {
+          LocalSearch(nullptr);
+          return gain_;
+        },
+        [&] { Undo(); }, [&] { return tour_.order(); });
   }
 
   const std::vector<int>& order() const { return best_; }
