@@ -15,5 +15,7 @@ void AddBench(CLI::App& app);
 void AddImport(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddSimulate(CLI::App& app);
+/// `bench missions` and `bench soak`, on the `bench` subcommand that AddBench made.
+void AddBenchMissions(CLI::App& bench);
 
 }  // namespace asip::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   asip::cli::AddImport(app);
   asip::cli::AddExport(app);
   asip::cli::AddBench(app);
+  asip::cli::AddBenchMissions(*app.get_subcommand("bench"));
   asip::cli::AddDemo(app);
   std::string names;
   bool known = false;

@@ -31,6 +31,8 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
               {"mpc_braking", result->mpc_braking},
               {"replans", result->replans},
               {"guard_brakes", result->guard_brakes},
+              {"static_plans", result->static_plans},
+              {"static_fallbacks", result->static_fallbacks},
               {"timed_out", result->timed_out}};
   run.metrics = std::move(j);
   return m;

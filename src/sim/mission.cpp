@@ -51,6 +51,10 @@ void CheckOptions(const SimOptions& o) {
       throw std::invalid_argument("simulate: rates, limits and tolerances must be positive");
     }
   }
+  if (o.first_viewpoint < 0 || o.max_wall_time_s < 0 || !(o.lidar_noise_std_m >= 0)) {
+    throw std::invalid_argument(
+        "simulate: first viewpoint, wall-time limit and noise must not be negative");
+  }
   if (o.lidar_horizontal_beams <= 0 || o.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
@@ -81,9 +85,15 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["replan_after_s"] = o.replan_after_s;
   j["give_up_after_s"] = o.give_up_after_s;
   j["max_duration_s"] = o.max_duration_s;
+  j["first_viewpoint"] = o.first_viewpoint;
   j["max_viewpoints"] = o.max_viewpoints;
+  j["max_wall_time_s"] = o.max_wall_time_s;
+  j["lidar_noise_std_m"] = o.lidar_noise_std_m;
+  j["noise_seed"] = o.noise_seed;
   j["adapt"] = o.adapt;
   j["guide_margin_m"] = o.guide_margin_m;
+  j["static_planner"] = o.static_planner;
+  j["static_sample_s"] = o.static_sample_s;
   j["mpc"] = {{"horizon", o.mpc.horizon},
               {"safety_margin", o.mpc.safety_margin},
               {"obstacle_radius", o.mpc.obstacle_radius},
@@ -116,11 +126,14 @@ class Flight {
         obstacles_(MakeSceneMap(truth, MapOptions(o))),
         hits_(MakeSceneMap(truth, MapOptions(o))),
         field_(truth, obstacles_, o.field),
-        mpc_(MpcOpts(o)) {
+        mpc_(MpcOpts(o)),
+        rng_(o.noise_seed),
+        wall_start_(std::chrono::steady_clock::now()) {
     map_.SeedFromScene(truth);
     obstacles_.SeedFromScene(truth);
     lidar_.horizontal_beams = o.lidar_horizontal_beams;
     lidar_.vertical_beams = o.lidar_vertical_beams;
+    lidar_.noise_std_m = o.lidar_noise_std_m;
     phys_dt_ = 1.0 / o.physics_hz;
     ctrl_every_ = Every(o.physics_hz, o.control_hz);
     lidar_every_ = Every(o.physics_hz, o.lidar_hz);
@@ -160,6 +173,12 @@ class Flight {
       if (t_ >= o_.max_duration_s) {
         result_.timed_out = true;
         return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
+      }
+      if (o_.max_wall_time_s > 0 && step_ % 500 == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() >
+              o_.max_wall_time_s) {
+        result_.timed_out = true;
+        return fmt::format("computation time limit of {:g} s reached", o_.max_wall_time_s);
       }
       if (step_ % ctrl_every_ == 0) {
         if (AnyOccupiedWithin(hits_, vp.p, o_.uav_radius_m)) {
@@ -232,12 +251,27 @@ class Flight {
     bo.uav_radius = o_.uav_radius_m;
     bo.safety_margin = o_.guide_margin_m;
     bo.search.z_max = truth_.wall_height - 0.3;
+    bo.v_max = o_.v_max;
+    bo.a_max = o_.a_max;
     std::vector<Vec3> guide = BuildGuidePath(waypoints, field_, bo);
     if (guide.size() < 2) {  // in a tight spot: any path that keeps the radius
       bo.safety_margin = 0.0;
       guide = BuildGuidePath(waypoints, field_, bo);
     }
-    return guide.size() >= 2 ? guide : waypoints;
+    if (guide.size() < 2) return waypoints;
+    if (!o_.static_planner) return guide;
+    // The static planner smooths the guide into a B-spline; the MPC tracks its samples. A
+    // spline that still collides (kFallback) is not flown: the guide polyline is.
+    const StaticPlanResult sp = OptimizeBspline(guide, field_, bo);
+    ++result_.static_plans;
+    if (sp.status != StaticPlanStatus::kOptimized || !sp.trajectory) {
+      ++result_.static_fallbacks;
+      return guide;
+    }
+    std::vector<Vec3> smooth = sp.trajectory->Sample(o_.static_sample_s);
+    smooth.front() = guide.front();
+    smooth.back() = guide.back();
+    return smooth;
   }
 
   // Safety layer over the MPC. Within the radius plus a voxel of what the map knows (plus
@@ -287,7 +321,7 @@ class Flight {
   // One scan into the live map; its returns also into the obstacle map, where they stay: a
   // static world's surfaces are not erased by later rays grazing past them.
   void Sense() {
-    const Scan scan = SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_);
+    const Scan scan = SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_, &rng_);
     map_.InsertScan(scan);
     for (size_t i = 0; i < scan.points.size(); ++i) {
       if (!scan.hit[i]) continue;
@@ -317,6 +351,8 @@ class Flight {
   VoxelMap hits_;       // LiDAR returns only (no reference walls): what the LiDAR revealed
   VoxelMapField field_;
   MpcController mpc_;
+  std::mt19937_64 rng_;  // LiDAR range noise
+  std::chrono::steady_clock::time_point wall_start_;
   double phys_dt_ = 0.02;
   int ctrl_every_ = 5, lidar_every_ = 5, field_every_ = 10, record_every_ = 5;
   int64_t step_ = 0;
@@ -337,12 +373,18 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& opt
   const std::vector<int> at = ViewpointVertices(path, plan.viewpoints);
   std::vector<Unreachable> unreachable;
   size_t n = plan.viewpoints.size();
-  if (options.max_viewpoints >= 0) n = std::min(n, static_cast<size_t>(options.max_viewpoints));
+  const size_t first = std::min(static_cast<size_t>(options.first_viewpoint), n);
+  if (options.max_viewpoints >= 0) {
+    n = std::min(n, first + static_cast<size_t>(options.max_viewpoints));
+  }
   int prev_vertex = -1;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = first; i < n; ++i) {
     const Viewpoint& vp = plan.viewpoints[i];
     std::vector<Vec3> leg = {flight.position()};
-    if (at[i] >= 0) {
+    if (i == first && first > 0) {  // not from the plan's start: a leg searched on the map
+      leg.push_back(vp.p);
+      prev_vertex = at[i];
+    } else if (at[i] >= 0) {
       for (int j = std::max(prev_vertex + 1, 0); j <= at[i]; ++j) leg.push_back(path[j]);
       prev_vertex = at[i];
     } else {

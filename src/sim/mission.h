@@ -35,9 +35,15 @@ struct SimOptions {
   double inside_probe_m = 1.0;   ///< a stalled goal with occupied voxels this near is "inside" [m]
   double progress_step_m = 0.1;  ///< a decrease of the distance left that counts as progress [m]
   double max_duration_s = 7200.0;  ///< simulated time limit of the whole mission [s]
-  int max_viewpoints = -1;         ///< fly only the first this many viewpoints; < 0: all
+  int first_viewpoint = 0;         ///< start at this viewpoint (its leg is searched on the map)
+  int max_viewpoints = -1;         ///< fly only this many viewpoints from there; < 0: all
+  double max_wall_time_s = 0.0;    ///< computation time limit of the mission; 0: none [s]
+  double lidar_noise_std_m = 0.0;  ///< std of Gaussian range noise on LiDAR returns [m]
+  uint64_t noise_seed = 1;         ///< seed of the range noise
   bool adapt = true;               ///< adaptive view angle (recorded only; nominal yaw flown)
   double guide_margin_m = 0.15;    ///< guide paths keep uav_radius + this from the live map [m]
+  bool static_planner = true;      ///< smooth each leg's guide path into a B-spline (ViGO-style)
+  double static_sample_s = 0.1;    ///< the spline is handed to the MPC sampled this often [s]
   MpcOptions mpc;                  ///< the tracking MPC (v_max, a_max, radius set from above)
   FollowOptions follow;            ///< the reference along the path
   MapFieldOptions field;           ///< the live map's distance window
@@ -66,7 +72,9 @@ struct SimResult {
   int mpc_braking = 0;     ///< solves that ended in full braking
   int replans = 0;         ///< legs re-planned on the live map
   int guard_brakes = 0;    ///< steps where the safety guard overrode the MPC
-  bool timed_out = false;  ///< max_duration_s reached
+  int static_plans = 0;      ///< B-spline optimisations of leg guides
+  int static_fallbacks = 0;  ///< of which the guide polyline was flown instead
+  bool timed_out = false;  ///< max_duration_s or max_wall_time_s reached
 };
 
 /// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below

@@ -1,0 +1,40 @@
+// List-valued option parsing (see cli_parse.h).
+#include "cli_parse.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace asip::cli {
+
+std::vector<int> ParseConfigList(const std::string& text, const std::string& flag) {
+  std::vector<int> out;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    const size_t dash = part.find('-');
+    try {
+      size_t used = 0;
+      const std::string lo_text = part.substr(0, dash);
+      const int lo = std::stoi(lo_text, &used);
+      if (used != lo_text.size()) throw std::invalid_argument("trailing");
+      int hi = lo;
+      if (dash != std::string::npos) {
+        const std::string hi_text = part.substr(dash + 1);
+        hi = std::stoi(hi_text, &used);
+        if (used != hi_text.size()) throw std::invalid_argument("trailing");
+      }
+      if (lo < 1 || hi > 5 || lo > hi) throw std::out_of_range("range");
+      for (int c = lo; c <= hi; ++c) out.push_back(c);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(fmt::format(
+          "{}: '{}' is not a list of configurations 1-5 (e.g. 1-5 or 2,4)", flag, text));
+    }
+    at = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace asip::cli
