@@ -62,7 +62,8 @@ void Run(const MissionArgs& a, bool soak) {
 void AddBenchMissions(CLI::App& bench) {
   {
     auto* cmd = bench.add_subcommand(
-        "missions", "Closed-loop flights of whole plans: configs x instances with hidden obstacles");
+        "missions",
+        "Closed-loop flights of whole plans: configs x instances with hidden obstacles");
     auto a = std::make_shared<MissionArgs>();
     AddCommonOptions(cmd, a.get());
     cmd->add_option("--instances", a->o.instances, "Scenes per configuration")

@@ -41,9 +41,8 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   } else {
     s->first_viewpoint = 0;
   }
-  s->viewpoints_flown = so.max_viewpoints >= 0
-                            ? std::min(so.max_viewpoints, n - so.first_viewpoint)
-                            : n - so.first_viewpoint;
+  s->viewpoints_flown = so.max_viewpoints >= 0 ? std::min(so.max_viewpoints, n - so.first_viewpoint)
+                                               : n - so.first_viewpoint;
   so.lidar_noise_std_m = s->noise_std_m;
   so.noise_seed = s->scene_seed * 7919 + static_cast<uint64_t>(s->index);
   if (so.max_wall_time_s <= 0) so.max_wall_time_s = o.mission_wall_limit_s;

@@ -15,20 +15,20 @@ namespace asip {
 
 struct MissionBenchOptions {
   std::vector<int> configs = {1, 2, 3, 4, 5};  ///< scene configurations (SPEC section 5)
-  int instances = 10;     ///< scenes per configuration (missions: fixed grid configs x instances)
-  uint64_t seed = 1;      ///< instance i uses seed + i; the soak draws everything from it
-  int obstacles = 5;      ///< hidden boxes per scene (fixed grid)
-  int threads = 1;        ///< missions flown at once (results do not depend on it)
-  SimOptions sim;         ///< the simulator's settings for every mission
+  int instances = 10;      ///< scenes per configuration (missions: fixed grid configs x instances)
+  uint64_t seed = 1;       ///< instance i uses seed + i; the soak draws everything from it
+  int obstacles = 5;       ///< hidden boxes per scene (fixed grid)
+  int threads = 1;         ///< missions flown at once (results do not depend on it)
+  SimOptions sim;          ///< the simulator's settings for every mission
   GlobalPlanOptions plan;  ///< the global planner's settings (method asip)
 
   /// Soak: `missions` > 0 replaces the grid by that many randomized missions: a config drawn
   /// from `configs`, a scene seed, 0..max_obstacles boxes, LiDAR range noise of 0 or
   /// noise_std_m, and `window_viewpoints` consecutive viewpoints from a random one of the plan.
   int missions = 0;
-  int max_obstacles = 8;         ///< soak: most hidden boxes per scene
-  double noise_std_m = 0.02;     ///< soak: range noise of the noisy missions [m]
-  int window_viewpoints = 20;    ///< soak: viewpoints flown per mission (<= 0: all)
+  int max_obstacles = 8;                ///< soak: most hidden boxes per scene
+  double noise_std_m = 0.02;            ///< soak: range noise of the noisy missions [m]
+  int window_viewpoints = 20;           ///< soak: viewpoints flown per mission (<= 0: all)
   double mission_wall_limit_s = 600.0;  ///< a mission computing longer than this is a hang [s]
 };
 
@@ -47,9 +47,9 @@ struct MissionSample {
   double occluded_region_coverage = -1.0;  ///< -1: nothing occluded
   double length_m = 0.0, duration_s = 0.0, min_clearance_m = 0.0;
   int collisions = 0;
-  bool hang = false;     ///< simulated or wall-clock time limit reached
-  bool crashed = false;  ///< an exception escaped planning, flight or evaluation
-  std::string error;     ///< the exception's message
+  bool hang = false;         ///< simulated or wall-clock time limit reached
+  bool crashed = false;      ///< an exception escaped planning, flight or evaluation
+  std::string error;         ///< the exception's message
   double wall_time_s = 0.0;  ///< plan + flight + evaluation [s]
   double sim_time_s = 0.0;
   std::vector<std::string> reasons;  ///< "id: reason" of each unreachable viewpoint

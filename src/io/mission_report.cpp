@@ -76,8 +76,8 @@ void PrintMissionBenchTable(const MissionBenchReport& report, std::ostream& out)
       unr += s->unreachable;
     }
     out << fmt::format("{:>6} {:>8} {:>16} {:>16} {:>16} {:>16} {:>9.3f} {:>10} {:>11}\n", config,
-                       samples.size(), cell(cov, 100), cell(occ, 100), cell(len, 1),
-                       cell(dur, 1), cov.empty() ? 0.0 : clr, col, unr);
+                       samples.size(), cell(cov, 100), cell(occ, 100), cell(len, 1), cell(dur, 1),
+                       cov.empty() ? 0.0 : clr, col, unr);
   }
   out << fmt::format(
       "total: {} missions, {} collisions, {} crashes, {} hangs, min clearance {:.3f} m, "

@@ -71,11 +71,10 @@ TEST(MissionBench, ThreadCountDoesNotChangeResults) {
   const MissionBenchReport one = RunMissionBench(o);
   o.threads = 2;
   int calls = 0;
-  const MissionBenchReport two =
-      RunMissionBench(o, [&](int done, int total, const MissionSample&) {
-        ++calls;
-        EXPECT_LE(done, total);
-      });
+  const MissionBenchReport two = RunMissionBench(o, [&](int done, int total, const MissionSample&) {
+    ++calls;
+    EXPECT_LE(done, total);
+  });
   EXPECT_EQ(calls, 2);
   ASSERT_EQ(one.samples.size(), 2u);
   for (size_t i = 0; i < 2; ++i) {
