@@ -72,6 +72,8 @@ if(ASIP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+add_subdirectory(viewer)  # the 3D viewer's assets, linked into asip_io, and its browser test
+
 option(ASIP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(ASIP_BUILD_BENCH)
   find_package(benchmark QUIET)

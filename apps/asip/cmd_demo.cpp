@@ -1,5 +1,6 @@
 // asip demo: the main job end to end on the bundled default scene (a config-5 benchmark
-// scene with hidden obstacles), writing its files to --out and printing a summary.
+// scene with hidden obstacles), writing its files (figures and the 3D viewer included) to
+// --out and printing a summary.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -47,9 +48,10 @@ void AddDemo(CLI::App& app) {
     WriteFigure(fig, scene, &drawn, eval, "asip demo: global plan (asip method)");
     const PlanMetrics pm = EvaluatePlan(scene, plan, eval);
     // Closed-loop flight in the true world, hidden obstacles included.
-    std::cerr << fmt::format("asip demo: planned {} viewpoints; flying them in the simulator "
-                             "(about half a minute) ...\n",
-                             plan.viewpoints.size());
+    std::cerr << fmt::format(
+        "asip demo: planned {} viewpoints; flying them in the simulator "
+        "(about half a minute) ...\n",
+        plan.viewpoints.size());
     SimResult sim = RunMission(scene, plan, SimOptions{});
     const RunMetrics rm = FillRunMetrics(scene, &sim);
     const std::string run_path = *out + "/run.json";
@@ -57,6 +59,8 @@ void AddDemo(CLI::App& app) {
     const PlanOrRun flown = sim.run;
     const std::string run_fig = *out + "/run.svg";
     WriteFigure(run_fig, scene, &flown, eval, "asip demo: flown trajectory (true world)");
+    const std::string view = *out + "/view.html";
+    WriteFigure(view, scene, &flown, eval, "asip demo: flown trajectory (true world)");
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << fmt::format(
@@ -70,13 +74,14 @@ void AddDemo(CLI::App& app) {
         "  flight         {}: coverage {:.2f} % (true world), {:.1f} m in {:.0f} s,\n"
         "                 {} collisions, min clearance {:.2f} m, {} viewpoints skipped\n"
         "  figures        {}/scene.svg, {}, {}\n"
+        "  3D viewer      {} (open it in a browser)\n"
         "  total time     {:.2f} s\n",
         scene_path, scene.walls.size(), scene.obstacles.size(), map.surface.faces.size(),
-        map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path,
-        pm.n_viewpoints, plan.clusters.size(), plan.metrics["plan_time_s"].get<double>(),
-        100 * pm.coverage, pm.length_m, pm.mean_abs_dyaw_rad, run_path, 100 * rm.coverage,
-        rm.length_m, rm.duration_s, rm.collisions, rm.min_clearance_m,
-        rm.unreachable_viewpoints, *out, fig, run_fig, secs);
+        map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path, pm.n_viewpoints,
+        plan.clusters.size(), plan.metrics["plan_time_s"].get<double>(), 100 * pm.coverage,
+        pm.length_m, pm.mean_abs_dyaw_rad, run_path, 100 * rm.coverage, rm.length_m, rm.duration_s,
+        rm.collisions, rm.min_clearance_m, rm.unreachable_viewpoints, *out, fig, run_fig, view,
+        secs);
   });
 }
 

@@ -1,4 +1,5 @@
-// asip render: a top-view figure of a scene, optionally with a plan or run on it.
+// asip render: a top-view figure of a scene, or the self-contained 3D viewer (.html),
+// optionally with a plan or run on it.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,14 +12,18 @@
 namespace asip::cli {
 
 void AddRender(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Draw a scene, with a plan or run on it, as SVG or PNG");
+  auto* cmd = app.add_subcommand(
+      "render", "Draw a scene, with a plan or run on it: SVG or PNG top view, or HTML 3D viewer");
   struct Args {
     std::string scene, input, out, title;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
   cmd->add_option("PLAN_OR_RUN", a->input, "Plan or run file to draw on the scene");
-  cmd->add_option("--out", a->out, "Output figure: .svg (vector) or .png (cairo raster)")->required();
+  cmd->add_option("--out", a->out,
+                  "Output: .svg (vector) or .png (cairo raster) top view, or .html (self-contained "
+                  "3D viewer)")
+      ->required();
   cmd->add_option("--title", a->title, "Caption (default: the input file names)");
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);

@@ -12,16 +12,10 @@
 namespace asip {
 namespace {
 
-constexpr const char* kTargetColour = "#3b7dd8";
-constexpr const char* kViewpointColour = "#1f4e9c";
+using namespace figure_colours;
+constexpr const char* kTargetColour = kTarget;
+constexpr const char* kViewpointColour = kViewpoint;
 constexpr double kLeft = 70, kTop = 50, kBottom = 60, kLegend = 290;
-
-// Colour ramp for the seen share of a column: red (unseen) -> amber -> green (seen).
-std::string SeenColour(double f) {
-  if (f >= 0.999) return "#1a9850";
-  if (f <= 0.001) return "#d73027";
-  return f < 0.5 ? "#fc8d59" : "#91cf60";
-}
 
 // A step of 1, 2 or 5 times a power of ten giving about `target` ticks over `span`.
 double NiceStep(double span, double target) {
@@ -80,6 +74,13 @@ Polyline2 Rect(double x, double y, double w, double h) {
 
 }  // namespace
 
+// Colour ramp for the seen share of a column: red (unseen) -> amber -> green (seen).
+std::string SeenColour(double f) {
+  if (f >= 0.999) return kSeen;
+  if (f <= 0.001) return kUnseen;
+  return f < 0.5 ? kUnderHalf : kOverHalf;
+}
+
 void ParseHexColour(const std::string& hex, double* r, double* g, double* b) {
   *r = *g = *b = 0.0;
   if (hex.size() == 4 && hex[0] == '#') {  // #rgb
@@ -114,7 +115,7 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
   c.Polygon(Rect(kLeft, kTop, f.map_w(), f.map_h()), {"#dedede", 1.0}, {});
   c.Polygon(f.P(solids.boundary()), {"#f7f7f7", 1.0}, {"#333333", 2, {}});
   for (const SolidOutline& o : solids.outlines()) {
-    c.Polygon(f.P(o.polygon), {"#555555", 1.0}, {"#333333", 1, {}});
+    c.Polygon(f.P(o.polygon), {kWall, 1.0}, {"#333333", 1, {}});
   }
   // Target faces, coloured per column by the share of its cells seen.
   const double face_px = std::max(2.5, 0.08 * f.scale());
@@ -136,8 +137,8 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     }
   }
   // Hidden obstacles.
-  const Paint obstacle_fill{"#ff9f1c", 0.55};
-  const Pen obstacle_pen{"#b35c00", 1, {4, 2}};
+  const Paint obstacle_fill{kObstacle, 0.55};
+  const Pen obstacle_pen{kObstacleEdge, 1, {4, 2}};
   if (options.show_obstacles) {
     for (const Box& b : scene.obstacles) {
       c.Polygon(Rect(f.X(b.min.x()), f.Y(b.max.y()), (b.max.x() - b.min.x()) * f.scale(),
@@ -147,7 +148,7 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
   }
   // Planned path, executed trajectory, viewpoints.
   const bool flown = layers.trajectory != nullptr;
-  const Pen plan_pen{flown ? "#7aa6c2" : "#2ca02c", 1.5,
+  const Pen plan_pen{flown ? kPlannedFlown : kTrajectory, 1.5,
                      flown ? std::vector<double>{5, 3} : std::vector<double>{}};
   if (layers.plan) {
     Polyline2 path;
@@ -161,7 +162,7 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
   if (layers.trajectory) {
     Polyline2 path;
     for (const auto& t : *layers.trajectory) path.push_back(Xy(t.p));
-    c.Polyline(f.P(path), {"#2ca02c", 2, {}});
+    c.Polyline(f.P(path), {kTrajectory, 2, {}});
   }
   if (layers.plan) {
     for (const Viewpoint& v : layers.plan->viewpoints) {
@@ -207,15 +208,15 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     Segment(c, {lx, ly}, {lx + 26, ly}, pen);
     label(text);
   };
-  c.Polygon(Rect(lx, ly - 6, 26, 12), {"#555555", 1.0}, {});
+  c.Polygon(Rect(lx, ly - 6, 26, 12), {kWall, 1.0}, {});
   label("wall (reference map)");
   if (layers.coverage && layers.targets_only) {
     line_entry({kTargetColour, 5, {}}, "target face (to inspect)");
   } else if (layers.coverage) {
-    line_entry({"#1a9850", 5, {}}, "target face, seen");
-    line_entry({"#91cf60", 5, {}}, "partly seen (over half)");
-    line_entry({"#fc8d59", 5, {}}, "partly seen (under half)");
-    line_entry({"#d73027", 5, {}}, "target face, unseen");
+    line_entry({kSeen, 5, {}}, "target face, seen");
+    line_entry({kOverHalf, 5, {}}, "partly seen (over half)");
+    line_entry({kUnderHalf, 5, {}}, "partly seen (under half)");
+    line_entry({kUnseen, 5, {}}, "target face, unseen");
   }
   if (options.show_obstacles && !scene.obstacles.empty()) {
     c.Polygon(Rect(lx, ly - 6, 26, 12), obstacle_fill, obstacle_pen);
@@ -227,7 +228,7 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     label("viewpoint and yaw");
     line_entry(plan_pen, "planned path");
   }
-  if (layers.trajectory) line_entry({"#2ca02c", 2, {}}, "flown trajectory");
+  if (layers.trajectory) line_entry({kTrajectory, 2, {}}, "flown trajectory");
   c.Circle({lx + 13, ly}, 5, {}, {"#000000", 1.5, {}});
   label("start");
   ly += 10;

@@ -62,6 +62,25 @@ class FigureCanvas {
   virtual void End() = 0;
 };
 
+/// Colours of the figures ("#rrggbb"), shared with the 3D viewer so that both read alike.
+namespace figure_colours {
+inline constexpr const char* kSeen = "#1a9850";       ///< target face, every cell seen
+inline constexpr const char* kOverHalf = "#91cf60";   ///< partly seen, over half of the cells
+inline constexpr const char* kUnderHalf = "#fc8d59";  ///< partly seen, under half
+inline constexpr const char* kUnseen = "#d73027";     ///< no cell seen
+inline constexpr const char* kTarget = "#3b7dd8";     ///< target face when no plan is drawn
+inline constexpr const char* kWall = "#555555";       ///< solid of the reference map
+inline constexpr const char* kObstacle = "#ff9f1c";   ///< hidden obstacle (fill)
+inline constexpr const char* kObstacleEdge = "#b35c00";
+inline constexpr const char* kViewpoint = "#1f4e9c";
+inline constexpr const char* kTrajectory = "#2ca02c";    ///< the flown path, or the plan's path
+inline constexpr const char* kPlannedFlown = "#7aa6c2";  ///< the plan's path under a flight
+}  // namespace figure_colours
+
+/// Colour of a target face whose cells are seen in the share f in [0, 1]: seen (f = 1),
+/// over half, under half, unseen (f = 0).
+std::string SeenColour(double f);
+
 /// Draws the whole figure onto the canvas.
 void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOptions& options,
                 FigureCanvas& canvas);
