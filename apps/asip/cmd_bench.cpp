@@ -1,13 +1,15 @@
-// asip bench: the scenario benchmarks (tsp so far), printing a table and optionally JSON.
+// asip bench: the scenario benchmarks (global, tsp), printing a table and optionally JSON, with
+// progress on stderr.
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "commands.h"
 #include "io/bench_report.h"
 #include "io/json_util.h"
 #include "io/plan_options_json.h"
+#include "io/progress.h"
 #include "io/tsp_bench.h"
 
 namespace asip::cli {
@@ -27,8 +29,8 @@ std::vector<int> ParseConfigs(const std::string& text) {
       if (lo < 1 || hi > 5 || lo > hi) throw std::out_of_range("range");
       for (int c = lo; c <= hi; ++c) out.push_back(c);
     } catch (const std::exception&) {
-      throw std::invalid_argument(
-          fmt::format("--configs: '{}' is not a list of configurations 1-5 (e.g. 1-5 or 2,4)", text));
+      throw std::invalid_argument(fmt::format(
+          "--configs: '{}' is not a list of configurations 1-5 (e.g. 1-5 or 2,4)", text));
     }
     at = comma + 1;
   }
@@ -56,7 +58,8 @@ void AddBenchGlobal(CLI::App& bench) {
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--configs", a->configs, "Configurations, e.g. 1-5 or 2,4")->capture_default_str();
+  cmd->add_option("--configs", a->configs, "Configurations, e.g. 1-5 or 2,4")
+      ->capture_default_str();
   cmd->add_option("--instances", a->instances, "Scenes per configuration")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -64,7 +67,7 @@ void AddBenchGlobal(CLI::App& bench) {
   cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all)");
   cmd->add_option("--config", a->config, "JSON planning options for every method");
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
-  cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     GlobalBenchOptions o;
     o.configs = ParseConfigs(a->configs);
@@ -78,15 +81,16 @@ void AddBenchGlobal(CLI::App& bench) {
       }
     }
     o.plan = LoadPlanOptions(a->config);
-    const bool quiet = a->quiet;
+    const size_t methods = o.methods.empty() ? PlannerMethods().size() : o.methods.size();
+    ProgressBar bar("bench global", o.configs.size() * methods * o.instances, a->quiet);
     const GlobalBenchReport report =
-        RunGlobalBench(o, [quiet](int done, int total, const GlobalBenchSample& s) {
-          if (quiet) return;
-          std::cerr << fmt::format("[{:>4}/{}] config {} seed {} {:<10} coverage {:6.2f} % "
-                                   "length {:6.1f} m |dyaw| {:.2f} rad {:.2f} s\n",
-                                   done, total, s.config, s.seed, s.method, 100 * s.coverage,
-                                   s.length_m, s.dyaw_rad, s.plan_time_s);
+        RunGlobalBench(o, [&bar](int done, int, const GlobalBenchSample& s) {
+          bar.Update(done, fmt::format("config {} seed {} {}: coverage {:.2f} %, {:.1f} m, "
+                                       "|dyaw| {:.2f} rad, {:.2f} s",
+                                       s.config, s.seed, s.method, 100 * s.coverage, s.length_m,
+                                       s.dyaw_rad, s.plan_time_s));
         });
+    bar.Finish();
     PrintGlobalBenchTable(report, std::cout);
     if (!a->json.empty()) WriteFileAtomic(a->json, GlobalBenchToJson(report, o).dump(2) + "\n");
   });
@@ -103,6 +107,7 @@ void AddBench(CLI::App& app) {
     struct Args {
       std::string dir, json;
       TspBenchOptions opts;
+      bool quiet = false;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("DIR", a->dir, "Folder of *.tsp / *.atsp files and optimal.txt")->required();
@@ -111,8 +116,15 @@ void AddBench(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     cmd->add_option("--seed", a->opts.seed, "Solver seed")->capture_default_str();
+    cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
     cmd->callback([a] {
-      const TspBenchReport report = RunTspBench(a->dir, a->opts, &std::cerr);
+      ProgressBar bar("bench tsp", ListTspBenchFiles(a->dir, a->opts).size(), a->quiet);
+      const TspBenchReport report =
+          RunTspBench(a->dir, a->opts, [&bar](size_t done, size_t, const TspBenchRow& row) {
+            bar.Update(done, fmt::format("{} (n = {}): gap {:.3f} %, {:.2f} s", row.name, row.n,
+                                         row.gap_pct, row.time_s));
+          });
+      bar.Finish();
       PrintTspBenchTable(report, std::cout);
       if (!a->json.empty()) WriteFileAtomic(a->json, TspBenchToJson(report).dump(2) + "\n");
     });

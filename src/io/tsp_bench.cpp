@@ -46,8 +46,7 @@ std::string Hostname() {
 
 }  // namespace
 
-TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
-                           std::ostream* progress) {
+std::vector<std::string> ListTspBenchFiles(const std::string& dir, const TspBenchOptions& opts) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
   std::vector<fs::path> files;
@@ -64,6 +63,15 @@ TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
     return a.filename().string() < b.filename().string();
   });
+  std::vector<std::string> out;
+  for (const fs::path& f : files) out.push_back(f.string());
+  return out;
+}
+
+TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
+                           const TspBenchProgress& progress) {
+  std::vector<fs::path> files;
+  for (const std::string& f : ListTspBenchFiles(dir, opts)) files.emplace_back(f);
   const fs::path optimal = fs::path(dir) / "optimal.txt";
   const std::map<std::string, double> best =
       fs::exists(optimal) ? ReadTsplibOptima(optimal.string()) : std::map<std::string, double>{};
@@ -95,13 +103,8 @@ TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts,
     row.iterations = res.iterations;
     row.status = ToString(res.status);
     report.total_time_s += res.time_s;
-    if (progress != nullptr) {
-      char line[160];
-      std::snprintf(line, sizeof(line), "%-10s n=%-5d length=%.0f gap=%.3f%% %.2f s\n",
-                    row.name.c_str(), row.n, row.length, row.gap_pct, row.time_s);
-      *progress << line << std::flush;
-    }
     report.rows.push_back(row);
+    if (progress) progress(report.rows.size(), files.size(), report.rows.back());
   }
   report.mean_gap_pct_tsp = MeanGap(report.rows, "tsp");
   report.mean_gap_pct_atsp = MeanGap(report.rows, "atsp");

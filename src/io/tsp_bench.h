@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -26,9 +27,9 @@ struct TspBenchRow {
   int n = 0;         ///< nodes
   std::string kind;  ///< "tsp" or "atsp"
   double length = 0.0;
-  double best = 0.0;     ///< best known length; NaN if optimal.txt does not list it
-  double gap_pct = 0.0;  ///< 100 * (length - best) / best; NaN without best
-  double time_s = 0.0;   ///< solve time [s], reading excluded
+  double best = 0.0;            ///< best known length; NaN if optimal.txt does not list it
+  double gap_pct = 0.0;         ///< 100 * (length - best) / best; NaN without best
+  double time_s = 0.0;          ///< solve time [s], reading excluded
   double time_to_best_s = 0.0;  ///< until the returned tour was found [s]
   int64_t iterations = 0;
   std::string status;
@@ -43,11 +44,19 @@ struct TspBenchReport {
   double total_time_s = 0.0;
 };
 
+/// The *.tsp and *.atsp files of `dir` that RunTspBench solves, sorted by name (opts.only
+/// applied). @throws std::runtime_error "DIR: not a folder".
+std::vector<std::string> ListTspBenchFiles(const std::string& dir,
+                                           const TspBenchOptions& opts = {});
+
+/// Called after each instance with (instances done, instances in all, its row).
+using TspBenchProgress = std::function<void(size_t, size_t, const TspBenchRow&)>;
+
 /// Solves every *.tsp and *.atsp file in `dir` (sorted by name) with `opts`; `dir`/optimal.txt
-/// gives the best known lengths (optional). Writes one line per instance to `progress` if not
-/// null. @throws std::runtime_error "PATH[:LINE]: ..." for a missing folder or a bad file.
+/// gives the best known lengths (optional). Calls `progress` (if set) after each instance.
+/// @throws std::runtime_error "PATH[:LINE]: ..." for a missing folder or a bad file.
 TspBenchReport RunTspBench(const std::string& dir, const TspBenchOptions& opts = {},
-                           std::ostream* progress = nullptr);
+                           const TspBenchProgress& progress = {});
 
 /// Per instance: name, n, kind, length, best, gap %, seconds; then the mean gaps.
 void PrintTspBenchTable(const TspBenchReport& report, std::ostream& out);

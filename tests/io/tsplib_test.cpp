@@ -110,8 +110,17 @@ TEST(TsplibTest, SolvesRealInstancesCloseToTheirOptima) {
   opts.time_limit_s = 0.0;
   opts.max_iterations = 3000;
   opts.only = {"berlin52", "ftv33", "kroA100"};
-  const TspBenchReport report = RunTspBench(dir, opts);
+  ASSERT_EQ(ListTspBenchFiles(dir, opts).size(), 3u);
+  std::vector<std::pair<size_t, size_t>> calls;
+  std::vector<std::string> names;
+  const TspBenchReport report =
+      RunTspBench(dir, opts, [&](size_t done, size_t total, const TspBenchRow& row) {
+        calls.emplace_back(done, total);
+        names.push_back(row.name);
+      });
   ASSERT_EQ(report.rows.size(), 3u);
+  EXPECT_EQ(calls, (std::vector<std::pair<size_t, size_t>>{{1, 3}, {2, 3}, {3, 3}}));
+  EXPECT_EQ(names, (std::vector<std::string>{"berlin52", "ftv33", "kroA100"}));
   EXPECT_EQ(report.rows[0].name, "berlin52");  // sorted by file name
   EXPECT_EQ(report.rows[1].name, "ftv33");
   EXPECT_EQ(report.rows[1].kind, "atsp");
@@ -145,6 +154,7 @@ TEST(TsplibTest, BenchRejectsAMissingFolder) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/tsplib: not a folder");
   }
+  EXPECT_THROW(ListTspBenchFiles("/nonexistent/tsplib"), std::runtime_error);
 }
 
 }  // namespace
