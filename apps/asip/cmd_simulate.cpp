@@ -9,6 +9,7 @@
 #include "eval/run_metrics.h"
 #include "global/planner.h"
 #include "io/plan_json.h"
+#include "io/progress.h"
 #include "io/scene_json.h"
 #include "sim/mission.h"
 
@@ -20,15 +21,26 @@ void AddSimulate(CLI::App& app) {
   struct Args {
     std::string scene, plan, out;
     bool no_adapt = false;
-    int max_viewpoints = -1;
+    bool quiet = false;
+    std::string view = "yaw";
+    int max_viewpoints = -1, first_viewpoint = 0;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
   cmd->add_option("--plan", a->plan,
                   "Plan to fly (asip-plan/1); default: plan the scene with asip");
   cmd->add_flag("--no-adapt", a->no_adapt, "Hold the nominal view angle (no adaptation)");
+  cmd->add_option("--view-adaptation", a->view,
+                  "nominal, yaw (the adaptive view angle) or yaw+position (also shift the "
+                  "position up to 1 m where turning is not enough)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"nominal", "yaw", "yaw+position"}));
+  cmd->add_option("--first-viewpoint", a->first_viewpoint,
+                  "Start at this viewpoint of the plan (its leg is searched on the live map)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-viewpoints", a->max_viewpoints,
                   "Fly only the first N viewpoints (default: all)");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
@@ -36,8 +48,16 @@ void AddSimulate(CLI::App& app) {
         a->plan.empty() ? PlanScene(scene, "asip", GlobalPlanOptions{}) : LoadPlan(a->plan);
     SimOptions so;
     so.adapt = !a->no_adapt;
+    so.view_adaptation = ParseViewAdaptation(a->view);
     so.max_viewpoints = a->max_viewpoints;
+    so.first_viewpoint = a->first_viewpoint;
+    std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints
+    so.progress = [&bar, a](size_t done, size_t total) {
+      if (!bar) bar = std::make_unique<ProgressBar>("simulate", total, a->quiet);
+      bar->Update(done);
+    };
     SimResult r = RunMission(scene, plan, so);
+    bar.reset();  // its final line before the summary
     const RunMetrics m = FillRunMetrics(scene, &r);
     SaveRun(r.run, a->out);
     const double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -33,6 +33,11 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
               {"guard_brakes", result->guard_brakes},
               {"static_plans", result->static_plans},
               {"static_fallbacks", result->static_fallbacks},
+              {"view_decisions", result->view_decisions},
+              {"view_adapted", result->view_adapted},
+              {"view_decision_time_s", result->view_decision_time_s},
+              {"position_shifts", result->position_shifts},
+              {"direct_tracking", result->direct_tracking},
               {"timed_out", result->timed_out}};
   run.metrics = std::move(j);
   return m;

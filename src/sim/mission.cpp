@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "local/bspline_optimizer.h"
@@ -60,6 +62,10 @@ void CheckOptions(const SimOptions& o) {
   }
 }
 
+// Direct tracking after this many braking MPC solves in a row, with these gains [1/s^2, 1/s].
+constexpr int kTrackAfterBrakes = 10;
+constexpr double kTrackKp = 2.0, kTrackKd = 1.5;
+
 int Every(double base_hz, double hz) {
   return std::max(1, static_cast<int>(std::lround(base_hz / hz)));
 }
@@ -91,6 +97,9 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["lidar_noise_std_m"] = o.lidar_noise_std_m;
   j["noise_seed"] = o.noise_seed;
   j["adapt"] = o.adapt;
+  j["view_adaptation"] = ToString(EffectiveAdaptation(o));
+  j["view"] = ViewAdaptationOptionsToJson(o.view);
+  j["cell_size_m"] = o.cell_size_m;
   j["guide_margin_m"] = o.guide_margin_m;
   j["static_planner"] = o.static_planner;
   j["static_sample_s"] = o.static_sample_s;
@@ -103,6 +112,10 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["follow"] = {{"v_ref", o.follow.v_ref}, {"a_ref", o.follow.a_ref}};
   j["map"] = VoxelMapOptionsToJson(o.map);
   return j;
+}
+
+ViewAdaptation EffectiveAdaptation(const SimOptions& o) {
+  return o.adapt ? o.view_adaptation : ViewAdaptation::kNominal;
 }
 
 double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p) {
@@ -140,6 +153,10 @@ class Flight {
     field_every_ = Every(o.physics_hz, o.field_hz);
     record_every_ = Every(o.physics_hz, o.record_hz);
     p_ = StartOf(truth);
+    if (EffectiveAdaptation(o) != ViewAdaptation::kNominal) {
+      adapter_.emplace(truth, o.camera, o.cell_size_m, o.view);
+      view_every_ = Every(o.physics_hz, o.view.planner.update_hz);
+    }
     result_.min_clearance_m = std::numeric_limits<double>::infinity();
     Sense();
     field_.Update(p_);
@@ -161,8 +178,33 @@ class Flight {
     return m;
   }
 
-  // Flies toward viewpoint vp along `leg`; returns "" when reached, else the reason to skip.
-  std::string FlyLeg(const Viewpoint& vp, std::vector<Vec3> leg) {
+  // Flies toward viewpoint vps[i] along `leg`; returns "" when reached, else the reason to
+  // skip. With view adaptation the yaw follows the view-angle planner, and the viewpoint is
+  // done once the planner is back at the nominal yaw (or after max_dwell_s there).
+  std::string FlyLeg(const std::vector<Viewpoint>& vps, size_t i, std::vector<Vec3> leg) {
+    const Viewpoint& vp = vps[i];
+    const std::string reason = FlyTo(vps, i, vp.p, std::move(leg), o_.give_up_after_s);
+    if (!reason.empty()) return reason;
+    result_.run.visits.push_back({vp.id, t_, yaw_});
+    if (adapter_ && EffectiveAdaptation(o_) == ViewAdaptation::kYawAndPosition) {
+      // Beyond the paper: step sideways or back, within max_offset_m, to see past the obstacle.
+      const std::optional<Vec3> q =
+          adapter_->ShiftedPosition(obstacles_, field_, vp, p_, o_.uav_radius_m);
+      if (q) {
+        ++result_.position_shifts;
+        FlyTo(vps, i, *q, {p_, *q}, o_.replan_after_s);  // best effort: no visit, no skip
+      }
+    }
+    return "";
+  }
+
+  // Flies to `goal` along `leg` with viewpoint vps[i]'s yaw as the nominal one.
+  std::string FlyTo(const std::vector<Viewpoint>& vps, size_t i, const Vec3& goal,
+                    std::vector<Vec3> leg, double give_up_after_s) {
+    const Viewpoint& vp = vps[i];
+    double arrived_at = -1.0;  // when the UAV first came within the tolerance of goal [s]
+    yaw_goal_ = vp.yaw;
+    view_settled_ = true;
     PathFollower follow(Guide(leg), o_.follow);
     double best = std::numeric_limits<double>::infinity();
     double last_progress = t_;
@@ -181,7 +223,7 @@ class Flight {
         return fmt::format("computation time limit of {:g} s reached", o_.max_wall_time_s);
       }
       if (step_ % ctrl_every_ == 0) {
-        if (AnyOccupiedWithin(hits_, vp.p, o_.uav_radius_m)) {
+        if (AnyOccupiedWithin(hits_, goal, o_.uav_radius_m)) {
           return fmt::format("inside an obstacle seen by the LiDAR (a return within {:g} m)",
                              o_.uav_radius_m);
         }
@@ -192,22 +234,21 @@ class Flight {
           last_progress = t_;
           replanned = false;
         }
-        if (t_ - last_progress > o_.give_up_after_s) {
+        if (t_ - last_progress > give_up_after_s && arrived_at < 0) {
           // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
-          const bool hidden = map_.State(vp.p) != VoxelState::kFree &&
-                              map_.FirstOccupied(p_, vp.p).has_value() &&
-                              AnyOccupiedWithin(hits_, vp.p, o_.inside_probe_m);
+          const bool hidden = map_.State(goal) != VoxelState::kFree &&
+                              map_.FirstOccupied(p_, goal).has_value() &&
+                              AnyOccupiedWithin(hits_, goal, o_.inside_probe_m);
           return fmt::format("{}no progress for {:g} s",
                              hidden ? "inside an obstacle seen by the LiDAR: " : "",
-                             o_.give_up_after_s);
+                             give_up_after_s);
         }
-        if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run >= 5) {
+        if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run == 5) {
           std::vector<Vec3> rest = {p_};
           for (const Vec3& q : follow.PointsAhead()) rest.push_back(q);
           follow = PathFollower(Guide(rest), o_.follow);
           mpc_.Reset();
           replanned = true;
-          braking_run = 0;
           ++result_.replans;
         }
         const std::vector<MpcState> ref =
@@ -215,19 +256,34 @@ class Flight {
         const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
         ++result_.mpc_solves;
         a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
-        if (sol.status == MpcStatus::kBraking) {
-          ++result_.mpc_braking;
-          ++braking_run;
-        } else {
-          braking_run = 0;
+        // A run of failed solves (braking, or kept previous inputs, which run out): re-plan
+        // the leg after 5, track directly from 10 on.
+        if (sol.status == MpcStatus::kBraking) ++result_.mpc_braking;
+        braking_run = sol.status == MpcStatus::kSolved ? 0 : braking_run + 1;
+        if (braking_run >= kTrackAfterBrakes) {
+          // The MPC has found nothing feasible for a while (a gap narrower than its margins):
+          // track the reference directly; the guard below still keeps the radius.
+          a = (kTrackKp * (ref[1].p - p_) + kTrackKd * (ref[1].v - v_))
+                  .cwiseMax(-o_.a_max)
+                  .cwiseMin(o_.a_max);
+          ++result_.direct_tracking;
         }
         const bool stuck = t_ - last_progress > o_.replan_after_s + 1.0;
         a = Guard(a, ref[1].v, sol.status == MpcStatus::kBraking || stuck);
       }
-      Step(a, vp.yaw);
-      if ((p_ - vp.p).norm() <= o_.reach_tolerance_m &&
-          std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) {
-        result_.run.visits.push_back({vp.id, t_, yaw_});
+      if (adapter_ && step_ % view_every_ == 0) {
+        const ViewDecision d = adapter_->Update(obstacles_, CameraPose{p_, yaw_, 0.0}, vps, i);
+        yaw_goal_ = d.yaw;
+        view_settled_ = !d.adapted;
+      } else if (!adapter_) {
+        yaw_goal_ = vp.yaw;
+      }
+      Step(a, yaw_goal_);
+      const bool there = (p_ - goal).norm() <= o_.reach_tolerance_m;
+      if (there && arrived_at < 0) arrived_at = t_;
+      const bool dwelt = there && adapter_ && t_ - arrived_at >= o_.view.max_dwell_s;
+      if (there && ((view_settled_ && std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) ||
+                    dwelt)) {
         return "";
       }
     }
@@ -235,6 +291,11 @@ class Flight {
 
   SimResult Finish() {
     if (step_ % record_every_ != 0) Record();
+    if (adapter_) {
+      result_.view_decisions = adapter_->decisions();
+      result_.view_adapted = adapter_->adapted_decisions();
+      result_.view_decision_time_s = adapter_->decision_time_s();
+    }
     if (!std::isfinite(result_.min_clearance_m)) result_.min_clearance_m = 0.0;
     result_.sim_time_s = t_;
     return std::move(result_);
@@ -295,7 +356,10 @@ class Flight {
       return ((v_des - v_) / tc).cwiseMax(-o_.a_max).cwiseMin(o_.a_max);
     }
     const Vec3 next = p_ + v_ * tc + 0.5 * a * tc * tc;
-    if (field_.SegmentFree(p_, next, keep)) return a;
+    // Where the UAV already stands closer than `keep` (a narrow gap), a move that keeps what
+    // clearance it has (never below the radius plus 2 cm) is allowed: else it could never leave.
+    const double need = std::max(o_.uav_radius_m + 0.02, std::min(keep, d_now - 0.02));
+    if (field_.SegmentFree(p_, next, need)) return a;
     ++result_.guard_brakes;
     return BrakingInputs(v_, 1, tc, o_.a_max).front();
   }
@@ -351,7 +415,11 @@ class Flight {
   VoxelMap hits_;       // LiDAR returns only (no reference walls): what the LiDAR revealed
   VoxelMapField field_;
   MpcController mpc_;
-  std::mt19937_64 rng_;  // LiDAR range noise
+  std::mt19937_64 rng_;                 // LiDAR range noise
+  std::optional<ViewAdapter> adapter_;  // absent: nominal yaw
+  int view_every_ = 10;
+  double yaw_goal_ = 0.0;
+  bool view_settled_ = true;  // the last view decision kept the nominal yaw
   std::chrono::steady_clock::time_point wall_start_;
   double phys_dt_ = 0.02;
   int ctrl_every_ = 5, lidar_every_ = 5, field_every_ = 10, record_every_ = 5;
@@ -365,9 +433,17 @@ class Flight {
 
 }  // namespace
 
-SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& options) {
-  CheckOptions(options);
+SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& given) {
+  CheckOptions(given);
   const auto wall_start = std::chrono::steady_clock::now();
+  // The view-angle planner scores the plan's own cells with the plan's camera.
+  SimOptions options = given;
+  if (plan.settings.contains("camera") && plan.settings.at("camera").is_object()) {
+    options.camera = CameraFromJson(plan.settings.at("camera"), options.camera);
+  }
+  if (plan.settings.contains("cell_size_m") && plan.settings.at("cell_size_m").is_number()) {
+    options.cell_size_m = plan.settings.at("cell_size_m").get<double>();
+  }
   Flight flight(truth, options);
   std::vector<Vec3> path = plan.path;
   const std::vector<int> at = ViewpointVertices(path, plan.viewpoints);
@@ -378,6 +454,7 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& opt
     n = std::min(n, first + static_cast<size_t>(options.max_viewpoints));
   }
   int prev_vertex = -1;
+  if (options.progress) options.progress(0, n - first);
   for (size_t i = first; i < n; ++i) {
     const Viewpoint& vp = plan.viewpoints[i];
     std::vector<Vec3> leg = {flight.position()};
@@ -390,8 +467,9 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& opt
     } else {
       leg.push_back(vp.p);
     }
-    const std::string reason = flight.FlyLeg(vp, leg);
+    const std::string reason = flight.FlyLeg(plan.viewpoints, i, leg);
     if (!reason.empty()) unreachable.push_back({vp.id, reason});
+    if (options.progress) options.progress(i + 1 - first, n - first);
   }
   SimResult r = flight.Finish();
   r.unreachable = std::move(unreachable);

@@ -2,6 +2,7 @@
 // LiDAR and the live voxel map in the loop, the MPC tracking the plan's path at 10 Hz.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "sensing/voxel_map.h"
 #include "sim/map_field.h"
 #include "sim/path_follow.h"
+#include "sim/view_adaptation.h"
 #include "world/plan.h"
 #include "world/scene.h"
 
@@ -40,14 +42,21 @@ struct SimOptions {
   double max_wall_time_s = 0.0;    ///< computation time limit of the mission; 0: none [s]
   double lidar_noise_std_m = 0.0;  ///< std of Gaussian range noise on LiDAR returns [m]
   uint64_t noise_seed = 1;         ///< seed of the range noise
-  bool adapt = true;               ///< adaptive view angle (recorded only; nominal yaw flown)
-  double guide_margin_m = 0.15;    ///< guide paths keep uav_radius + this from the live map [m]
-  bool static_planner = true;      ///< smooth each leg's guide path into a B-spline (ViGO-style)
-  double static_sample_s = 0.1;    ///< the spline is handed to the MPC sampled this often [s]
-  MpcOptions mpc;                  ///< the tracking MPC (v_max, a_max, radius set from above)
-  FollowOptions follow;            ///< the reference along the path
-  MapFieldOptions field;           ///< the live map's distance window
-  VoxelMapOptions map;             ///< the live occupancy map
+  bool adapt = true;  ///< false: hold the nominal yaw (same as view_adaptation = kNominal)
+  ViewAdaptation view_adaptation = ViewAdaptation::kYaw;  ///< view-angle (and position) adaptation
+  ViewAdaptationOptions view;                             ///< the view-angle planner's settings
+  CameraModel camera;        ///< inspection camera of the view-angle planner (plan's if present)
+  double cell_size_m = 0.1;  ///< target cell size of the view-angle planner's scores [m]
+  double guide_margin_m = 0.15;  ///< guide paths keep uav_radius + this from the live map [m]
+  bool static_planner = true;    ///< smooth each leg's guide path into a B-spline (ViGO-style)
+  double static_sample_s = 0.1;  ///< the spline is handed to the MPC sampled this often [s]
+  MpcOptions mpc;                ///< the tracking MPC (v_max, a_max, radius set from above)
+  FollowOptions follow;          ///< the reference along the path
+  MapFieldOptions field;         ///< the live map's distance window
+  VoxelMapOptions map;           ///< the live occupancy map
+  /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
+  /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
+  std::function<void(size_t, size_t)> progress;
 };
 
 nlohmann::ordered_json SimOptionsToJson(const SimOptions& o);
@@ -69,17 +78,25 @@ struct SimResult {
   double sim_time_s = 0.0;       ///< simulated duration [s]
   double wall_time_s = 0.0;      ///< computation time [s]
   int mpc_solves = 0;
-  int mpc_braking = 0;     ///< solves that ended in full braking
-  int replans = 0;         ///< legs re-planned on the live map
-  int guard_brakes = 0;    ///< steps where the safety guard overrode the MPC
-  int static_plans = 0;      ///< B-spline optimisations of leg guides
-  int static_fallbacks = 0;  ///< of which the guide polyline was flown instead
-  bool timed_out = false;  ///< max_duration_s or max_wall_time_s reached
+  int mpc_braking = 0;                ///< solves that ended in full braking
+  int replans = 0;                    ///< legs re-planned on the live map
+  int guard_brakes = 0;               ///< steps where the safety guard overrode the MPC
+  int static_plans = 0;               ///< B-spline optimisations of leg guides
+  int static_fallbacks = 0;           ///< of which the guide polyline was flown instead
+  int view_decisions = 0;             ///< view-angle decisions taken
+  int view_adapted = 0;               ///< of which turned away from the nominal yaw
+  double view_decision_time_s = 0.0;  ///< their total computation time [s]
+  int direct_tracking = 0;            ///< control periods tracked without the MPC (it kept braking)
+  int position_shifts = 0;            ///< bounded position shifts flown (yaw+position adaptation)
+  bool timed_out = false;             ///< max_duration_s or max_wall_time_s reached
 };
 
 /// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below
 /// the floor or above the ceiling [m].
 double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p);
+
+/// The adaptation the options ask for: kNominal when adapt is false, else view_adaptation.
+ViewAdaptation EffectiveAdaptation(const SimOptions& options);
 
 /// Flies `plan` in `truth` (walls and hidden obstacles). The map starts seeded with the
 /// reference walls; obstacles become known only through the LiDAR. Viewpoints are taken in
