@@ -1,5 +1,5 @@
-// asip bench missions / asip bench soak: closed-loop missions on generated scenes with hidden
-// obstacles, a table on stdout and the SPEC section 7 JSON.
+// asip bench missions / soak / occlusion: closed-loop flights on generated scenes with hidden
+// obstacles, a table on stdout, the SPEC section 7 JSON, progress on stderr.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -7,9 +7,13 @@
 
 #include "cli_parse.h"
 #include "commands.h"
+#include "eval/run_metrics.h"
+#include "io/figure.h"
 #include "io/json_util.h"
 #include "io/mission_report.h"
+#include "io/occlusion_report.h"
 #include "io/plan_options_json.h"
+#include "io/progress.h"
 
 namespace asip::cli {
 
@@ -38,17 +42,17 @@ void Run(const MissionArgs& a, bool soak) {
   MissionBenchOptions o = a.o;
   o.configs = ParseConfigList(a.configs);
   o.plan = LoadPlanOptions(a.config);
-  const bool quiet = a.quiet;
+  const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
+                                      : o.configs.size() * static_cast<size_t>(o.instances);
+  ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
   const MissionBenchReport report =
-      RunMissionBench(o, [quiet](int done, int total, const MissionSample& s) {
-        if (quiet) return;
-        std::cerr << fmt::format(
-            "[{:>4}/{}] config {} seed {} obstacles {}: coverage {:.2f} %, {} visited, "
-            "{} unreachable, {} collisions, min clearance {:.3f} m{}{}, {:.1f} s\n",
-            done, total, s.config, s.scene_seed, s.obstacles, 100 * s.coverage, s.visited,
-            s.unreachable, s.collisions, s.min_clearance_m, s.hang ? ", HANG" : "",
-            s.crashed ? ", CRASH: " + s.error : "", s.wall_time_s);
+      RunMissionBench(o, [&bar](int done, int, const MissionSample& s) {
+        bar.Update(static_cast<size_t>(done),
+                   fmt::format("config {} seed {}: {} collisions, {} unreachable{}{}", s.config,
+                               s.scene_seed, s.collisions, s.unreachable, s.hang ? ", HANG" : "",
+                               s.crashed ? ", CRASH" : ""));
       });
+  bar.Finish();
   if (soak) {
     PrintSoakTable(report, std::cout);
   } else {
@@ -57,9 +61,83 @@ void Run(const MissionArgs& a, bool soak) {
   if (!a.json.empty()) WriteFileAtomic(a.json, MissionBenchToJson(report, o).dump(2) + "\n");
 }
 
+// Scenario 0 flown nominal and adaptive, as two top-view figures and the run files.
+void WriteOcclusionFigures(const OcclusionBenchOptions& o, const OcclusionScenario& s,
+                           const std::string& dir) {
+  const OcclusionSetup setup = BuildOcclusionSetup(o, s);
+  for (ViewAdaptation mode : {ViewAdaptation::kNominal, ViewAdaptation::kYaw}) {
+    SimOptions so = o.sim;
+    so.adapt = mode != ViewAdaptation::kNominal;
+    SimResult r = RunMission(setup.truth, setup.window, so);
+    const RunMetrics m = FillRunMetrics(setup.truth, &r);
+    const PlanOrRun input{r.run};
+    const std::string name = mode == ViewAdaptation::kNominal ? "nominal" : "adaptive";
+    WriteFigure(dir + "/occlusion_" + name + ".svg", setup.truth, &input,
+                EvalOptionsFromSettings(r.run.settings),
+                fmt::format("occlusion scenario {}: {} view angle, occluded region {:.0f} % seen",
+                            s.index, name, 100 * std::max(0.0, m.occluded_region_coverage)));
+    WriteFigure(dir + "/occlusion_" + name + ".png", setup.truth, &input,
+                EvalOptionsFromSettings(r.run.settings),
+                fmt::format("occlusion scenario {}: {} view angle, occluded region {:.0f} % seen",
+                            s.index, name, 100 * std::max(0.0, m.occluded_region_coverage)));
+  }
+}
+
+void AddBenchOcclusion(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand(
+      "occlusion", "Occluded-region coverage: nominal vs adaptive view angle (and position)");
+  struct Args {
+    std::string configs = "1-5", json, config, figure;
+    OcclusionBenchOptions o;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--scenarios", a->o.scenarios, "Valid scenarios to fly")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--seed", a->o.seed, "Seed of the scenario draws")->capture_default_str();
+  cmd->add_option("--configs", a->configs, "Configurations drawn from, e.g. 1-5 or 2,4")
+      ->capture_default_str();
+  cmd->add_option("--window", a->o.window, "Viewpoints flown before and after the occluded one")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
+  cmd->add_option("--threads", a->o.threads, "Scenarios flown at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--config", a->config, "JSON planning options");
+  cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
+  cmd->add_option("--figure", a->figure,
+                  "Folder for occlusion_{nominal,adaptive}.{svg,png} of the first scenario");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] {
+    OcclusionBenchOptions o = a->o;
+    o.configs = ParseConfigList(a->configs);
+    o.plan = LoadPlanOptions(a->config);
+    ProgressBar bar("bench occlusion", static_cast<size_t>(o.scenarios), a->quiet);
+    const OcclusionBenchReport report =
+        RunOcclusionBench(o, [&bar](int done, int, const OcclusionScenario& s) {
+          std::string note =
+              fmt::format("config {} seed {} vp {}:", s.config, s.scene_seed, s.viewpoint);
+          for (const OcclusionFlight& f : s.flights) {
+            note += fmt::format(" {:.0f} %", 100 * f.occluded_region_coverage);
+          }
+          bar.Update(static_cast<size_t>(done), note);
+        });
+    bar.Finish();
+    PrintOcclusionBenchTable(report, std::cout);
+    if (!a->json.empty()) {
+      WriteFileAtomic(a->json, OcclusionBenchToJson(report, o).dump(2) + "\n");
+    }
+    if (!a->figure.empty() && !report.scenarios.empty()) {
+      WriteOcclusionFigures(o, report.scenarios.front(), a->figure);
+    }
+  });
+}
+
 }  // namespace
 
 void AddBenchMissions(CLI::App& bench) {
+  AddBenchOcclusion(bench);
   {
     auto* cmd = bench.add_subcommand(
         "missions",

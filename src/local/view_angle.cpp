@@ -28,7 +28,8 @@ nlohmann::json ViewAngleOptionsToJson(const ViewAngleOptions& o) {
           {"cell_stride", o.cell_stride},
           {"ray_end_margin_m", o.ray_end_margin_m},
           {"lookahead_viewpoints", o.lookahead_viewpoints},
-          {"blocked_fraction", o.blocked_fraction}};
+          {"blocked_fraction", o.blocked_fraction},
+          {"scanned_needs_observed", o.scanned_needs_observed}};
 }
 
 ViewAnglePlanner::ViewAnglePlanner(const TargetSurface& surface, const OcclusionIndex& reference,
@@ -90,7 +91,8 @@ void ViewAnglePlanner::ForEachInRange(const Vec3& p, Emit&& emit) const {
 
 // The ray from p toward the cell, stopped ray_end_margin_m in front of the face's plane (the
 // face's own wall voxels would block it otherwise), crosses no occupied voxel.
-bool ViewAnglePlanner::RayFree(const VoxelMap& map, const Vec3& p, size_t sample) const {
+bool ViewAnglePlanner::RayFree(const VoxelMap& map, const Vec3& p, size_t sample,
+                               UnknownAs unknown) const {
   const uint32_t cell = samples_[sample].cell;
   const Vec3 q = surface_.CellCentre(cell);
   const Vec2& n = surface_.CellNormal(cell);
@@ -98,7 +100,7 @@ bool ViewAnglePlanner::RayFree(const VoxelMap& map, const Vec3& p, size_t sample
   const double dist = d.norm();
   const double cos_inc = -(n.x() * d.x() + n.y() * d.y()) / dist;
   const double back = std::min(0.5 * dist, options_.ray_end_margin_m / std::max(cos_inc, 0.2));
-  return map.RayFree(p, q - d * (back / dist), UnknownAs::kFree);
+  return map.RayFree(p, q - d * (back / dist), unknown);
 }
 
 void ViewAnglePlanner::Rescore(Sample* s) const {
@@ -121,7 +123,7 @@ bool ViewAnglePlanner::MarkBlocked(const VoxelMap& map, int key, const CameraPos
   const std::vector<uint32_t>& view = it->second;
   std::vector<uint32_t> hidden;
   for (uint32_t s : view) {
-    if (!RayFree(map, nominal.p, s)) hidden.push_back(s);
+    if (!RayFree(map, nominal.p, s, UnknownAs::kFree)) hidden.push_back(s);
   }
   const bool blocked =
       !view.empty() && static_cast<double>(hidden.size()) >=
@@ -142,7 +144,12 @@ int ViewAnglePlanner::MarkScanned(const VoxelMap& map, const CameraPose& pose) {
     if (!InView(frustum_, pose, surface_.CellCentre(smp.cell), surface_.CellNormal(smp.cell))) {
       return;
     }
-    if (!RayFree(map, pose.p, s)) return;
+    // Scanned only through space the map has observed free: an unobserved voxel may hide part
+    // of an obstacle the sparse LiDAR has not yet met.
+    if (!RayFree(map, pose.p, s,
+                 options_.scanned_needs_observed ? UnknownAs::kOccupied : UnknownAs::kFree)) {
+      return;
+    }
     smp.scanned = true;
     Rescore(&smp);
     ++marked;
@@ -192,7 +199,7 @@ void ViewAnglePlanner::CandidateScores(const VoxelMap& map, const Vec3& p, doubl
     if (h < 1e-9) return;
     const double c = std::abs(d.z()) / (frustum_.tan_v * h);
     if (c > 1.0) return;
-    if (!RayFree(map, p, s)) return;
+    if (!RayFree(map, p, s, UnknownAs::kFree)) return;
     ++considered;
     const double w = std::min(half_h, std::acos(c));
     const double bearing = std::atan2(d.y(), d.x());

@@ -18,7 +18,7 @@ namespace asip {
 
 struct ViewAngleOptions {
   double score_initial = 1.0;    ///< score of every reference cell at the start [-]
-  double score_occluded = 10.0;  ///< raised score of a cell hidden from a blocked nominal view [-]
+  double score_occluded = 30.0;  ///< raised score of a cell hidden from a blocked nominal view [-]
   double score_scanned = 0.05;   ///< lowered score of a cell the camera has looked at [-]
   int candidates = 360;          ///< candidate view angles spread over the full circle [-]
   double update_hz = 5.0;        ///< decisions per second in the simulator [Hz]
@@ -26,13 +26,16 @@ struct ViewAngleOptions {
   /// Adapt only when the best candidate sees at least this much weighted occluded score
   /// (score_occluded x cells x weight); below it the nominal yaw is kept [-].
   double min_score = 20.0;
-  double min_gain = 1.2;  ///< ... and beats the nominal angle's weighted sum by this factor [-]
-  int cell_stride = 2;    ///< the planner scores every k-th cell column and row [-]
+  double min_gain = 1.05;  ///< ... and beats the nominal angle's weighted sum by this factor [-]
+  int cell_stride = 2;     ///< the planner scores every k-th cell column and row [-]
   double ray_end_margin_m = 0.12;  ///< rays stop this far in front of the cell's face [m]
   int lookahead_viewpoints = 3;    ///< viewpoints, from the current one, checked for blocking
   /// A viewpoint counts as blocked when at least this fraction of its nominal cells is hidden
   /// by occupied voxels of the live map [-].
   double blocked_fraction = 0.02;
+  /// A cell counts as scanned only when its whole ray runs through voxels observed free
+  /// (false: unobserved voxels count as free, as they do for the candidate scores).
+  bool scanned_needs_observed = true;
 };
 
 nlohmann::json ViewAngleOptionsToJson(const ViewAngleOptions& o);
@@ -92,7 +95,7 @@ class ViewAnglePlanner {
   };
   template <typename Emit>
   void ForEachInRange(const Vec3& p, Emit&& emit) const;  // samples within range_max of p
-  bool RayFree(const VoxelMap& map, const Vec3& p, size_t sample) const;
+  bool RayFree(const VoxelMap& map, const Vec3& p, size_t sample, UnknownAs unknown) const;
   void Rescore(Sample* s) const;
 
   const TargetSurface& surface_;

@@ -205,6 +205,7 @@ class Flight {
     double arrived_at = -1.0;  // when the UAV first came within the tolerance of goal [s]
     yaw_goal_ = vp.yaw;
     view_settled_ = true;
+    bool dwell_over = false;  // max_dwell_s spent at the goal: the nominal yaw, then done
     PathFollower follow(Guide(leg), o_.follow);
     double best = std::numeric_limits<double>::infinity();
     double last_progress = t_;
@@ -271,7 +272,10 @@ class Flight {
         const bool stuck = t_ - last_progress > o_.replan_after_s + 1.0;
         a = Guard(a, ref[1].v, sol.status == MpcStatus::kBraking || stuck);
       }
-      if (adapter_ && step_ % view_every_ == 0) {
+      if (adapter_ && dwell_over) {  // the adapted views had their time: back to nominal
+        yaw_goal_ = vp.yaw;
+        view_settled_ = true;
+      } else if (adapter_ && step_ % view_every_ == 0) {
         const ViewDecision d = adapter_->Update(obstacles_, CameraPose{p_, yaw_, 0.0}, vps, i);
         yaw_goal_ = d.yaw;
         view_settled_ = !d.adapted;
@@ -281,9 +285,8 @@ class Flight {
       Step(a, yaw_goal_);
       const bool there = (p_ - goal).norm() <= o_.reach_tolerance_m;
       if (there && arrived_at < 0) arrived_at = t_;
-      const bool dwelt = there && adapter_ && t_ - arrived_at >= o_.view.max_dwell_s;
-      if (there && ((view_settled_ && std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) ||
-                    dwelt)) {
+      dwell_over = dwell_over || (there && adapter_ && t_ - arrived_at >= o_.view.max_dwell_s);
+      if (there && view_settled_ && std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) {
         return "";
       }
     }

@@ -25,10 +25,11 @@ std::string ToString(ViewAdaptation mode);
 ViewAdaptation ParseViewAdaptation(const std::string& text);
 
 struct ViewAdaptationOptions {
-  ViewAngleOptions planner;          ///< scores, candidates, rate, thresholds
-  double max_dwell_s = 8.0;          ///< longest wait at a viewpoint for the adapted views [s]
-  double max_offset_m = 1.0;         ///< bound on a position shift from the viewpoint [m]
-  double offset_step_m = 0.5;        ///< candidate shifts on a grid of this step [m]
+  ViewAngleOptions planner;    ///< scores, candidates, rate, thresholds
+  double max_dwell_s = 4.0;    ///< longest wait at a viewpoint for the adapted views; then the
+                               ///< nominal yaw is taken and the viewpoint is done [s]
+  double max_offset_m = 1.0;   ///< bound on a position shift from the viewpoint [m]
+  double offset_step_m = 0.5;  ///< candidate shifts on a grid of this step [m]
   double offset_clearance_m = 0.25;  ///< a shifted position keeps uav radius + this [m]
   int min_open_cells = 6;  ///< shift only while this many of the viewpoint's occluded sampled
                            ///< cells remain unscanned [-]

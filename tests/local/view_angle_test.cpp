@@ -27,7 +27,17 @@ struct Fixture {
   TargetSurface surface = BuildTargetSurface(scene, 0.1);
   OcclusionIndex reference = BuildOcclusion(scene, WorldKind::kReference);
   VoxelMap map = MakeSceneMap(scene);
-  Fixture() { map.SeedFromScene(scene); }
+  // The walls seeded, the room's air observed free (as after a few LiDAR sweeps).
+  Fixture() {
+    map.SeedFromScene(scene);
+    const double r = map.resolution();
+    for (double z = r / 2; z < 3.0; z += r)
+      for (double y = r / 2; y < 6.0; y += r)
+        for (double x = r / 2; x < 10.0; x += r) {
+          const Vec3i i = map.IndexOf(Vec3(x, y, z));
+          if (map.StateAt(i) != VoxelState::kOccupied) map.SetLogOdds(i, map.min_log_odds());
+        }
+  }
   // Marks the voxels of an axis-aligned box occupied, as the LiDAR would.
   void Occupy(const Vec3& lo, const Vec3& hi) {
     const double r = map.resolution();
@@ -141,6 +151,21 @@ TEST(ViewAngle, ScannedCellsLoseTheirScore) {
     }
   }
   EXPECT_EQ(scanned, marked);
+}
+
+// Through unobserved voxels a cell is not counted as scanned, unless the option says so.
+TEST(ViewAngle, ScannedNeedsObservedSpace) {
+  const Scene room = Room();
+  const TargetSurface surface = BuildTargetSurface(room, 0.1);
+  const OcclusionIndex reference = BuildOcclusion(room, WorldKind::kReference);
+  VoxelMap unknown = MakeSceneMap(room);
+  unknown.SeedFromScene(room);  // walls only: the air is unobserved
+  ViewAnglePlanner strict(surface, reference, CameraModel{});
+  EXPECT_EQ(strict.MarkScanned(unknown, kNominal), 0);
+  ViewAngleOptions o;
+  o.scanned_needs_observed = false;
+  ViewAnglePlanner lax(surface, reference, CameraModel{}, o);
+  EXPECT_GT(lax.MarkScanned(unknown, kNominal), 50);
 }
 
 TEST(ViewAngle, RejectsBadOptions) {
