@@ -206,6 +206,10 @@ class Flight {
     yaw_goal_ = vp.yaw;
     view_settled_ = true;
     bool dwell_over = false;  // max_dwell_s spent at the goal: the nominal yaw, then done
+    if (t_ >= o_.max_duration_s) {  // before planning a leg that cannot be flown
+      result_.timed_out = true;
+      return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
+    }
     PathFollower follow(Guide(leg), o_.follow);
     double best = std::numeric_limits<double>::infinity();
     double last_progress = t_;
