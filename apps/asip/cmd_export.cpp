@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "io/export_csv.h"
 #include "io/export_ply.h"
 #include "io/export_qgc.h"
@@ -43,6 +44,8 @@ void AddExport(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Output file")->required();
   cmd->callback([a] {
+    RequireNonNegative("--hold", a->qgc.hold_s);
+    RequirePositive("--acceptance-radius", a->qgc.acceptance_radius_m);
     std::optional<GeoOrigin> origin;
     if (!a->origin.empty()) origin = ParseGeoOrigin(a->origin);
     if (a->format == "qgc" && !origin) {

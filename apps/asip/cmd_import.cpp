@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "io/dxf_import.h"
 #include "io/json_util.h"
 #include "io/ros_map.h"
@@ -79,6 +80,12 @@ void AddImport(CLI::App& app) {
   cmd->add_option("--thickness", a->thickness, "DXF: thickness of open walls, m")
       ->capture_default_str();
   cmd->callback([a] {
+    RequirePositive("--wall-height", a->wall_height);
+    RequireNonNegative("--simplify", a->simplify_m);
+    RequireNonNegative("--min-area", a->min_area_m2);
+    RequireNonNegative("--min-passage", a->min_passage_m);
+    RequireNonNegative("--join", a->join_m);
+    RequireNonNegative("--thickness", a->thickness);
     std::optional<std::vector<double>> start;
     if (!a->start.empty()) start = ParseNumbers(a->start, "--start");
     const std::string ext = [&] {

@@ -31,7 +31,22 @@ std::string Trim(const std::string& s) {
   return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
 }
 
-// Checks the pair structure up to "0 / EOF"; throws on a structural problem.
+// Group codes whose values are real numbers (coordinates, radii, angles, bulges, ...).
+bool IsRealCode(long g) {
+  return (g >= 10 && g <= 59) || (g >= 110 && g <= 149) || (g >= 210 && g <= 239) ||
+         (g >= 1010 && g <= 1059);
+}
+
+// A value that is a finite number and nothing else (dxflib would read junk as 0).
+bool IsFiniteNumber(const std::string& v) {
+  const std::string t = Trim(v);
+  char* end = nullptr;
+  const double x = std::strtod(t.c_str(), &end);
+  return !t.empty() && *end == '\0' && std::isfinite(x);
+}
+
+// Checks the pair structure up to "0 / EOF" and that the real-valued group codes of the
+// ENTITIES section hold finite numbers; throws on a problem.
 void CheckStructure(const std::string& text, const std::string& file) {
   if (text.rfind("AutoCAD Binary DXF", 0) == 0) {
     throw InputError(fmt::format("{}: binary DXF is not supported (save it as ASCII DXF)", file));
@@ -39,7 +54,7 @@ void CheckStructure(const std::string& text, const std::string& file) {
   std::istringstream in(text);
   std::string code, value;
   int line = 0;
-  bool any_section = false;
+  bool any_section = false, eof = false, in_entities = false, section_name_next = false;
   while (std::getline(in, code)) {
     ++line;
     const std::string c = Trim(code);
@@ -56,10 +71,25 @@ void CheckStructure(const std::string& text, const std::string& file) {
       throw InputError(fmt::format("{}: line {}: group code {} has no value line", file, line, g));
     }
     ++line;
-    if (g == 0 && Trim(value) == "SECTION") any_section = true;
-    if (g == 0 && Trim(value) == "EOF") break;
+    const std::string v = Trim(value);
+    if (section_name_next && g == 2) in_entities = v == "ENTITIES";
+    section_name_next = g == 0 && v == "SECTION";
+    if (g == 0 && v == "SECTION") any_section = true;
+    if (g == 0 && v == "ENDSEC") in_entities = false;
+    if (g == 0 && v == "EOF") {
+      eof = true;
+      break;
+    }
+    if (in_entities && IsRealCode(g) && !IsFiniteNumber(value)) {
+      throw InputError(fmt::format("{}: line {}: group code {} value '{}' is not a finite number",
+                                   file, line, g, v.substr(0, 20)));
+    }
   }
   if (!any_section) throw InputError(fmt::format("{}: no SECTION: not a DXF file", file));
+  if (!eof) {
+    throw InputError(fmt::format("{}: line {}: the file ends without 0 / EOF (truncated?)", file,
+                                 line));
+  }
 }
 
 // Collects drawable model-space entities as pieces in metres.

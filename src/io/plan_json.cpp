@@ -176,8 +176,8 @@ Json RunToJson(const Run& run) {
   return j;
 }
 
-PlanOrRun LoadPlanOrRun(const std::string& path) {
-  const Json j = ParseJson(ReadFileText(path), path);
+PlanOrRun PlanOrRunFromJsonText(const std::string& text, const std::string& path) {
+  const Json j = ParseJson(text, path);
   try {
     if (j.is_object() && j.contains("format") && j.at("format") == "asip-run/1") {
       return RunFromJson(j);
@@ -192,6 +192,10 @@ PlanOrRun LoadPlanOrRun(const std::string& path) {
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", path, e.what()));
   }
+}
+
+PlanOrRun LoadPlanOrRun(const std::string& path) {
+  return PlanOrRunFromJsonText(ReadFileText(path), path);
 }
 
 Plan LoadPlan(const std::string& path) {

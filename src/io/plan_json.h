@@ -16,6 +16,9 @@ nlohmann::ordered_json RunToJson(const Run& run);
 
 /// A file that holds either a plan or a run, told apart by its "format".
 using PlanOrRun = std::variant<Plan, Run>;
+/// Parses a plan or run from JSON text; `file` names the source in error messages. Throws
+/// InputError "FILE: PATH: what is wrong".
+PlanOrRun PlanOrRunFromJsonText(const std::string& text, const std::string& file);
 /// Reads a plan or run file; throws InputError "FILE: PATH: what is wrong".
 PlanOrRun LoadPlanOrRun(const std::string& path);
 Plan LoadPlan(const std::string& path);

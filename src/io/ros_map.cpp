@@ -4,10 +4,13 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "io/json_util.h"
 #include "io/raster_outline.h"
@@ -41,6 +44,30 @@ double ReadDouble(const YAML::Node& n, const std::string& file, const char* key)
   }
   if (!std::isfinite(v)) Fail(file, n, key, fmt::format("not a finite number: {}", n.Scalar()));
   return v;
+}
+
+// cv::imread reports a decoding failure on std::cerr and returns an empty image. The text is
+// caught here (single-threaded use) so that the error stays one line; its reason, e.g.
+// "Unexpected end of input stream", goes into `reason`.
+cv::Mat ReadImageQuietly(const std::string& path, std::string* reason) {
+  std::ostringstream sink;
+  std::streambuf* const old = std::cerr.rdbuf(sink.rdbuf());
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    sink << "error: (" << e.code << ") " << e.err;
+  }
+  std::cerr.rdbuf(old);
+  // "... error: (-2:Unspecified error) Unexpected end of input stream in function 'readBlock'"
+  const std::string text = sink.str();
+  const size_t at = text.find("error: (");
+  const size_t from = at == std::string::npos ? at : text.find(") ", at);
+  if (from != std::string::npos) {
+    *reason = text.substr(from + 2, text.find(" in function", from) - from - 2);
+    reason->erase(std::remove(reason->begin(), reason->end(), '\n'), reason->end());
+  }
+  return img;
 }
 
 double Round1mm(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }
@@ -87,6 +114,12 @@ RosMapInfo ParseRosMapYaml(const std::string& text, const std::string& file) {
   }
   for (size_t i = 0; i < origin.size(); ++i) {
     info.origin[i] = ReadDouble(origin[i], file, "origin");
+    const double limit = SceneLimits{}.max_abs_coord_m;
+    if (i < 2 && std::abs(info.origin[i]) > limit) {  // x, y in metres (not the yaw)
+      Fail(file, origin, "origin",
+           fmt::format("{:g} m is beyond the limit of {:g} m from the origin", info.origin[i],
+                       limit));
+    }
   }
   if (const YAML::Node n = root["negate"]) {
     if (n.IsScalar() && (n.Scalar() == "0" || n.Scalar() == "1")) {
@@ -125,15 +158,21 @@ Scene ImportRosMap(const std::string& yaml_path, const RosMapImportOptions& opti
   // The image: existence and size checks first so that OpenCV never sees a huge file.
   std::error_code ec;
   if (!fs::is_regular_file(info.image, ec)) {
+    if (fs::is_directory(info.image, ec)) {
+      throw InputError(
+          fmt::format("{}: image: {} is a directory, not a file", yaml_path, info.image));
+    }
     throw InputError(fmt::format("{}: image: no such file {}", yaml_path, info.image));
   }
   if (fs::file_size(info.image, ec) > kMaxInputBytes) {
     throw InputError(fmt::format("{}: image file is larger than the {} MB limit", info.image,
                                  kMaxInputBytes >> 20));
   }
-  cv::Mat img = cv::imread(info.image, cv::IMREAD_UNCHANGED);
+  std::string reason;
+  cv::Mat img = ReadImageQuietly(info.image, &reason);
   if (img.empty()) {
-    throw InputError(fmt::format("{}: not an image OpenCV can read (PGM, PNG, ...)", info.image));
+    throw InputError(fmt::format("{}: not an image OpenCV can read (PGM, PNG, ...){}", info.image,
+                                 reason.empty() ? "" : ": " + reason));
   }
   if (static_cast<double>(img.total()) > kMaxPixels) {
     throw InputError(

@@ -35,12 +35,45 @@ bool OutsideBoundary(const Vec2& p, const Polyline2& boundary) {
   return true;
 }
 
+// Throws when a coordinate lies beyond the limit (before any geometry squares it).
+template <typename V>
+void CheckCoordinates(const V& p, const std::string& path, double limit) {
+  for (int k = 0; k < p.size(); ++k) {
+    if (!(std::abs(p[k]) <= limit)) {
+      throw SceneError(path, fmt::format("coordinate {:g} m is beyond the limit of {:g} m from "
+                                         "the origin",
+                                         p[k], limit));
+    }
+  }
+}
+
+void CheckAllCoordinates(const Scene& scene, double limit) {
+  for (size_t i = 0; i < scene.boundary.size(); ++i) {
+    CheckCoordinates(scene.boundary[i], Idx("boundary", i), limit);
+  }
+  for (size_t w = 0; w < scene.walls.size(); ++w) {
+    for (size_t i = 0; i < scene.walls[w].points.size(); ++i) {
+      CheckCoordinates(scene.walls[w].points[i], Idx(Idx("walls", w) + ".points", i), limit);
+    }
+  }
+  for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+    CheckCoordinates(scene.obstacles[i].min, Idx("obstacles", i) + ".min", limit);
+    CheckCoordinates(scene.obstacles[i].max, Idx("obstacles", i) + ".max", limit);
+  }
+  if (scene.has_start) CheckCoordinates(scene.start, "start", limit);
+}
+
 }  // namespace
 
 void ValidateScene(const Scene& scene, const SceneLimits& limits) {
   if (!(scene.wall_height > 0)) {
     throw SceneError("wall_height", fmt::format("must be positive, got {}", scene.wall_height));
   }
+  if (scene.wall_height > limits.max_wall_height_m) {
+    throw SceneError("wall_height", fmt::format("{:g} m exceeds the limit of {:g} m",
+                                                scene.wall_height, limits.max_wall_height_m));
+  }
+  CheckAllCoordinates(scene, limits.max_abs_coord_m);
   CheckPolygon(scene.boundary, "boundary");
   const auto [lo, hi] = Bounds(scene.boundary);
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
