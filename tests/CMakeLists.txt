@@ -6,6 +6,13 @@ include(GoogleTest)
 set(ASIP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(ASIP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
 
+# Under the sanitizers, leaks inside system libraries are suppressed (tests/lsan.supp); the
+# program run by the CLI tests inherits the setting.
+set(test_env "")
+if(ASIP_SANITIZE)
+  set(test_env ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 foreach(layer geometry world sensing global local sim eval io apps)
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   if(NOT test_srcs)
@@ -25,5 +32,5 @@ foreach(layer geometry world sensing global local sim eval io apps)
   else()
     target_link_libraries(${t} PRIVATE asip_${layer} GTest::gtest_main)
   endif()
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${test_env})
 endforeach()
