@@ -13,20 +13,28 @@
 namespace asip::cli {
 
 void AddPlan(CLI::App& app) {
-  auto* cmd = app.add_subcommand("plan", "Global inspection plan of a scene (ignores its obstacles)");
+  auto* cmd =
+      app.add_subcommand("plan", "Global inspection plan of a scene (ignores its obstacles)");
   struct Args {
     std::string scene, out, config, method = "asip";
+    bool no_timing = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
   cmd->add_option("--out", a->out, "Output plan file (asip-plan/1)")->required();
-  cmd->add_option("--method", a->method, "Planning method: asip, flat (ablation), fc-style, hcpp-style (baselines)")->capture_default_str();
+  cmd->add_option("--method", a->method,
+                  "Planning method: asip, flat (ablation), fc-style, hcpp-style (baselines)")
+      ->capture_default_str();
   cmd->add_option("--config", a->config,
                   "JSON file of options (keys as in a plan's settings: camera, cell_size_m, uav, "
                   "asip.viewpoints.standoff_m, ...)");
+  cmd->add_flag("--no-timing", a->no_timing,
+                "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
-    const Plan plan = PlanScene(scene, a->method, LoadPlanOptions(a->config));
+    Plan plan = PlanScene(scene, a->method, LoadPlanOptions(a->config));
+    const double plan_time_s = plan.metrics["plan_time_s"].get<double>();
+    if (a->no_timing) OmitTimings(&plan);
     SavePlan(plan, a->out);
     const auto& m = plan.metrics;
     std::cout << fmt::format(
@@ -34,7 +42,7 @@ void AddPlan(CLI::App& app) {
         "mean |dyaw| {:.3f} rad, {:.3f} s\n",
         a->out, m["n_viewpoints"].get<int>(), plan.clusters.size(),
         100 * m["coverage"].get<double>(), m["length_m"].get<double>(),
-        m["mean_abs_dyaw_rad"].get<double>(), m["plan_time_s"].get<double>());
+        m["mean_abs_dyaw_rad"].get<double>(), plan_time_s);
   });
 }
 

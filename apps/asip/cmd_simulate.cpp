@@ -21,7 +21,9 @@ void AddSimulate(CLI::App& app) {
   struct Args {
     std::string scene, plan, out;
     bool no_adapt = false;
-    bool quiet = false;
+    bool quiet = false, no_timing = false;
+    double noise_m = 0.0;
+    uint64_t seed = 1;
     std::string view = "yaw";
     int max_viewpoints = -1, first_viewpoint = 0;
   };
@@ -41,6 +43,12 @@ void AddSimulate(CLI::App& app) {
   cmd->add_option("--max-viewpoints", a->max_viewpoints,
                   "Fly only the first N viewpoints (default: all)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_option("--lidar-noise-m", a->noise_m, "Std of Gaussian LiDAR range noise [m]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--seed", a->seed, "Seed of the range noise")->capture_default_str();
+  cmd->add_flag("--no-timing", a->no_timing,
+                "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
@@ -51,6 +59,8 @@ void AddSimulate(CLI::App& app) {
     so.view_adaptation = ParseViewAdaptation(a->view);
     so.max_viewpoints = a->max_viewpoints;
     so.first_viewpoint = a->first_viewpoint;
+    so.lidar_noise_std_m = a->noise_m;
+    so.noise_seed = a->seed;
     std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints
     so.progress = [&bar, a](size_t done, size_t total) {
       if (!bar) bar = std::make_unique<ProgressBar>("simulate", total, a->quiet);
@@ -59,6 +69,7 @@ void AddSimulate(CLI::App& app) {
     SimResult r = RunMission(scene, plan, so);
     bar.reset();  // its final line before the summary
     const RunMetrics m = FillRunMetrics(scene, &r);
+    if (a->no_timing) OmitTimings(&r.run);
     SaveRun(r.run, a->out);
     const double rtf = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
     std::cout << fmt::format(

@@ -61,6 +61,10 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   s->collisions = m.collisions;
   s->hang = r.timed_out;
   s->sim_time_s = r.sim_time_s;
+  if (o.keep_runs) {
+    OmitTimings(&r.run);
+    s->run = std::move(r.run);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct MissionBenchOptions {
   double noise_std_m = 0.02;            ///< soak: range noise of the noisy missions [m]
   int window_viewpoints = 20;           ///< soak: viewpoints flown per mission (<= 0: all)
   double mission_wall_limit_s = 600.0;  ///< a mission computing longer than this is a hang [s]
+  bool keep_runs =
+      false;  ///< keep each mission's plan and run (with timings omitted) in its sample
 };
 
 /// One mission's figures.
@@ -53,6 +56,7 @@ struct MissionSample {
   double wall_time_s = 0.0;  ///< plan + flight + evaluation [s]
   double sim_time_s = 0.0;
   std::vector<std::string> reasons;  ///< "id: reason" of each unreachable viewpoint
+  std::optional<Run> run;            ///< with keep_runs: the run (its plan inside), timings omitted
 };
 
 struct MissionBenchReport {

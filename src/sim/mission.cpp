@@ -205,7 +205,7 @@ class Flight {
     double arrived_at = -1.0;  // when the UAV first came within the tolerance of goal [s]
     yaw_goal_ = vp.yaw;
     view_settled_ = true;
-    bool dwell_over = false;  // max_dwell_s spent at the goal: the nominal yaw, then done
+    bool dwell_over = false;        // max_dwell_s spent at the goal: the nominal yaw, then done
     if (t_ >= o_.max_duration_s) {  // before planning a leg that cannot be flown
       result_.timed_out = true;
       return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
@@ -239,7 +239,12 @@ class Flight {
           last_progress = t_;
           replanned = false;
         }
-        if (t_ - last_progress > give_up_after_s && arrived_at < 0) {
+        if (t_ - last_progress > give_up_after_s) {
+          if (arrived_at >= 0) {
+            return fmt::format(
+                "reached, but position and yaw were not held there together within {:g} s",
+                give_up_after_s);
+          }
           // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
           const bool hidden = map_.State(goal) != VoxelState::kFree &&
                               map_.FirstOccupied(p_, goal).has_value() &&

@@ -13,8 +13,8 @@ namespace asip {
 
 struct Viewpoint {
   int id = 0;
-  int segment = -1;  ///< source segment, -1 when unknown
-  int cluster = -1;  ///< cluster in visiting order, -1 when unknown
+  int segment = -1;       ///< source segment, -1 when unknown
+  int cluster = -1;       ///< cluster in visiting order, -1 when unknown
   Vec3 p = Vec3::Zero();  ///< m
   double yaw = 0.0;       ///< rad
   double pitch = 0.0;     ///< rad, 0 = level
@@ -65,6 +65,13 @@ struct Run {
   std::vector<Visit> visits;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
 };
+
+/// Sets every wall-clock figure of the metrics to 0 (plan_time_s, wall_time_s, the timing_s
+/// object, sim.view_decision_time_s), the plan's inside a run too, and records
+/// settings.timing = "omitted": what remains depends only on the inputs, so two runs with the
+/// same inputs and seed give byte-identical files.
+void OmitTimings(Plan* plan);
+void OmitTimings(Run* run);
 
 /// Length of a polyline (m).
 double PathLength(const std::vector<Vec3>& path);
