@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_parse.h"
 #include "commands.h"
 #include "io/bench_report.h"
 #include "io/json_util.h"
@@ -14,28 +15,6 @@
 
 namespace asip::cli {
 namespace {
-
-// "1-5", "2,4" or "3" -> the listed configurations.
-std::vector<int> ParseConfigs(const std::string& text) {
-  std::vector<int> out;
-  size_t at = 0;
-  while (at <= text.size()) {
-    const size_t comma = std::min(text.find(',', at), text.size());
-    const std::string part = text.substr(at, comma - at);
-    const size_t dash = part.find('-');
-    try {
-      const int lo = std::stoi(part.substr(0, dash));
-      const int hi = dash == std::string::npos ? lo : std::stoi(part.substr(dash + 1));
-      if (lo < 1 || hi > 5 || lo > hi) throw std::out_of_range("range");
-      for (int c = lo; c <= hi; ++c) out.push_back(c);
-    } catch (const std::exception&) {
-      throw std::invalid_argument(fmt::format(
-          "--configs: '{}' is not a list of configurations 1-5 (e.g. 1-5 or 2,4)", text));
-    }
-    at = comma + 1;
-  }
-  return out;
-}
 
 std::vector<std::string> SplitCommas(const std::string& text) {
   std::vector<std::string> out;
@@ -70,7 +49,7 @@ void AddBenchGlobal(CLI::App& bench) {
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     GlobalBenchOptions o;
-    o.configs = ParseConfigs(a->configs);
+    o.configs = ParseConfigList(a->configs);
     o.instances = a->instances;
     o.seed = a->seed;
     o.methods = SplitCommas(a->methods);
