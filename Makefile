@@ -2,8 +2,12 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
+# make fuzz: seconds per target, the fuzz build folder, the targets (fuzz/*_fuzz.cpp).
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_TARGETS ?= scene_json plan_json ros_map dxf
 
-.PHONY: all deps configure build test demo bench clean format
+.PHONY: all deps configure build test demo bench clean format fuzz
 
 all: build
 
@@ -24,6 +28,22 @@ demo: build
 
 bench: build
 	@for b in $(BUILD_DIR)/bin/*_bench; do echo "== $$b"; $$b; done
+
+# Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for FUZZ_SECONDS, growing
+# the corpus in $(FUZZ_BUILD_DIR)/corpus/<target> from the seeds in fuzz/corpus/<target>;
+# crashing inputs are written to $(FUZZ_BUILD_DIR)/artifacts/<target>/.
+fuzz: deps
+	@scripts/install-fuzz-deps
+	@CC=clang CXX=clang++ cmake -S fuzz -B $(FUZZ_BUILD_DIR) >/dev/null
+	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS)
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD_DIR)/corpus/$$t $(FUZZ_BUILD_DIR)/artifacts/$$t; \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_BUILD_DIR)/bin/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=20 \
+	    -rss_limit_mb=2048 -print_final_stats=1 -dict=fuzz/$$t.dict \
+	    -artifact_prefix=$(FUZZ_BUILD_DIR)/artifacts/$$t/ \
+	    $(FUZZ_BUILD_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

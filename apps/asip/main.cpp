@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "io/json_util.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"asip: adaptive surface inspection planning for UAVs in partially known indoor "
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
     known = known || (argc > 1 && sub->get_name() == argv[1]);
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {
-    std::cerr << "asip: unknown subcommand '" << argv[1] << "' (one of: " << names << ")\n";
+    std::cerr << "asip: unknown subcommand '" << asip::Printable(argv[1]) << "' (one of: " << names
+              << ")\n";
     return 2;
   }
   try {
@@ -40,10 +42,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "asip: " << e.what() << " (see asip --help)\n";
+    std::cerr << "asip: " << asip::Printable(e.what(), 4096) << " (see asip --help)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "asip: " << e.what() << "\n";
+    // One line even when a file name or a flag value holds a line break.
+    std::cerr << "asip: " << asip::Printable(e.what(), 4096) << "\n";
     return 2;
   }
   return 0;

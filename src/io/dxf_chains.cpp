@@ -67,6 +67,11 @@ bool NotOutside(const Vec2& p, const Polyline2& boundary) {
 
 // Every vertex and every edge midpoint inside or on the boundary (what ValidateScene asks).
 bool Inside(const Polyline2& pts, bool closed, const Polyline2& boundary) {
+  const auto [lo, hi] = Bounds(boundary);
+  const auto [plo, phi] = Bounds(pts);
+  if ((plo.array() < lo.array() - 1e-6).any() || (phi.array() > hi.array() + 1e-6).any()) {
+    return false;  // sticks out of the boundary's bounding box
+  }
   for (const Vec2& p : pts) {
     if (!NotOutside(p, boundary)) return false;
   }
@@ -189,6 +194,12 @@ std::vector<DrawnPiece> JoinPieces(const std::vector<DrawnPiece>& pieces, double
 Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOptions& options,
                       ChainSceneReport* report) {
   ChainSceneReport rep;
+  size_t total_points = 0;
+  for (const DrawnPiece& p : joined) total_points += p.points.size();
+  if (total_points > static_cast<size_t>(options.limits.max_points)) {
+    throw std::runtime_error(fmt::format("the drawing has {} points, more than the limit of {}",
+                                         total_points, options.limits.max_points));
+  }
   std::vector<DrawnPiece> pieces;
   int best = -1, open = 0;
   double best_area = 0.0;
@@ -215,6 +226,14 @@ Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOpt
             ? fmt::format(", {} closed outlines that cross themselves", rep.self_crossing)
             : std::string()));
   }
+  // The extent before the inside tests, which take boundary points x piece points.
+  const auto [lo, hi] = Bounds(pieces[best].points);
+  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  if (extent > options.limits.max_extent_m) {
+    throw std::runtime_error(
+        fmt::format("imported scene: boundary: extent {:.1f} m exceeds the limit of {:.0f} m",
+                    extent, options.limits.max_extent_m));
+  }
   Scene scene;
   scene.wall_height = options.wall_height;
   scene.boundary = pieces[best].points;
@@ -223,6 +242,13 @@ Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOpt
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (static_cast<int>(i) == best) continue;
     DrawnPiece& p = pieces[i];
+    // A piece out of the boundary's box (by more than the snap) stays outside: no point tests.
+    const auto [plo, phi] = Bounds(p.points);
+    const double margin = std::max(options.snap_m, 0.0) + 1e-6;
+    if ((plo.array() < lo.array() - margin).any() || (phi.array() > hi.array() + margin).any()) {
+      ++rep.outside;
+      continue;
+    }
     if (!p.closed) {
       for (Vec2& q : p.points) q = SnapInside(q, ccw, options.snap_m);
       p.points = Rounded(p.points, false);

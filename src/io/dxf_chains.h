@@ -34,6 +34,7 @@ struct ChainSceneOptions {
   double wall_height = 3.0;     ///< m
   double wall_thickness = 0.2;  ///< m, for open chains
   double snap_m = 0.01;         ///< m, wall ends this close outside the boundary move inside
+  SceneLimits limits;           ///< a drawing or boundary beyond them is refused up front
 };
 
 /// What became of the joined pieces.
@@ -46,7 +47,8 @@ struct ChainSceneReport {
 /// The scene of joined pieces: the largest simple closed loop is the boundary, the other
 /// closed loops inside it closed footprints, open chains inside it open walls; coordinates
 /// rounded to 1 mm. Throws std::runtime_error "no closed outline to use as the boundary ..."
-/// when there is no simple closed loop.
+/// when there is no simple closed loop, and when the drawing has more points than
+/// limits.max_points or the boundary a larger extent than limits.max_extent_m.
 Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOptions& options,
                       ChainSceneReport* report);
 

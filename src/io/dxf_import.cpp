@@ -87,8 +87,8 @@ void CheckStructure(const std::string& text, const std::string& file) {
   }
   if (!any_section) throw InputError(fmt::format("{}: no SECTION: not a DXF file", file));
   if (!eof) {
-    throw InputError(fmt::format("{}: line {}: the file ends without 0 / EOF (truncated?)", file,
-                                 line));
+    throw InputError(
+        fmt::format("{}: line {}: the file ends without 0 / EOF (truncated?)", file, line));
   }
 }
 

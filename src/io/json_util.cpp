@@ -36,6 +36,26 @@ std::string ReadFileText(const std::string& path) {
   return text;
 }
 
+std::string Printable(std::string_view s, size_t max_chars) {
+  std::string out;
+  for (size_t i = 0; i < s.size() && i < max_chars; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (s.size() > max_chars) out += "...";
+  return out;
+}
+
 namespace {
 
 // Line and column (from 1) of a byte offset.
@@ -69,7 +89,7 @@ class PathTracker : public nlohmann::json::json_sax_t {
     return true;
   }
   bool key(string_t& k) override {
-    frames_.back().key = k;
+    frames_.back().key = Printable(k);
     return true;
   }
   bool end_object() override {
@@ -125,7 +145,7 @@ class PathTracker : public nlohmann::json::json_sax_t {
         // its next element is the culprit, at count.
         const size_t idx = (last && pending) ? f.count : f.count - 1;
         p += fmt::format("[{}]", idx);
-      } else {
+      } else if (!f.key.empty() || !last) {  // an object whose first key is not read yet
         p += (p.empty() ? "" : ".") + f.key;
       }
     }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "geometry/types.h"
 
@@ -22,6 +23,10 @@ constexpr size_t kMaxInputBytes = 64u << 20;
 /// Reads a whole file; throws InputError for a missing file, a directory, an unreadable or
 /// empty file, or one over kMaxInputBytes.
 std::string ReadFileText(const std::string& path);
+
+/// `s` fit for a one-line message: control characters escaped (\n, \t, \xNN) and at most
+/// `max_chars` bytes kept (then "..."). For text from the input: keys, values, file names.
+std::string Printable(std::string_view s, size_t max_chars = 60);
 
 /// Parses JSON; a syntax error becomes "FILE: line L, column C: not valid JSON (...)".
 nlohmann::ordered_json ParseJson(const std::string& text, const std::string& file);

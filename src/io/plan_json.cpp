@@ -15,8 +15,8 @@ void CheckFormat(const Json& j, const std::string& prefix, const char* expected)
   const std::string fpath = JoinPath(prefix, "format");
   const std::string format = ReadString(RequireKey(j, "format", prefix), fpath);
   if (format != expected) {
-    throw JsonPathError(fpath, fmt::format("unknown format '{}', expected '{}'", format,
-                                           expected));
+    throw JsonPathError(
+        fpath, fmt::format("unknown format '{}', expected '{}'", Printable(format), expected));
   }
 }
 
@@ -186,7 +186,7 @@ PlanOrRun PlanOrRunFromJsonText(const std::string& text, const std::string& path
         j.at("format") != "asip-plan/1") {
       throw JsonPathError("format", fmt::format("unknown format '{}', expected 'asip-plan/1' "
                                                 "or 'asip-run/1'",
-                                                j.at("format").get<std::string>()));
+                                                Printable(j.at("format").get<std::string>())));
     }
     return PlanFromJson(j);
   } catch (const JsonPathError& e) {

@@ -40,9 +40,11 @@ double ReadDouble(const YAML::Node& n, const std::string& file, const char* key)
     if (!n.IsScalar()) Fail(file, n, key, "expected a number");
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    Fail(file, n, key, fmt::format("expected a number, got '{}'", n.Scalar()));
+    Fail(file, n, key, fmt::format("expected a number, got '{}'", Printable(n.Scalar())));
   }
-  if (!std::isfinite(v)) Fail(file, n, key, fmt::format("not a finite number: {}", n.Scalar()));
+  if (!std::isfinite(v)) {
+    Fail(file, n, key, fmt::format("not a finite number: {}", Printable(n.Scalar())));
+  }
   return v;
 }
 
@@ -128,7 +130,7 @@ RosMapInfo ParseRosMapYaml(const std::string& text, const std::string& file) {
       try {
         info.negate = n.as<bool>();
       } catch (const YAML::Exception&) {
-        Fail(file, n, "negate", fmt::format("expected 0 or 1, got '{}'", n.Scalar()));
+        Fail(file, n, "negate", fmt::format("expected 0 or 1, got '{}'", Printable(n.Scalar())));
       }
     }
   }
@@ -146,7 +148,8 @@ RosMapInfo ParseRosMapYaml(const std::string& text, const std::string& file) {
   if (const YAML::Node n = root["mode"]) {
     info.mode = n.IsScalar() ? n.Scalar() : "";
     if (info.mode != "trinary" && info.mode != "scale" && info.mode != "raw") {
-      Fail(file, n, "mode", fmt::format("'{}' is not one of trinary, scale, raw", info.mode));
+      Fail(file, n, "mode",
+           fmt::format("'{}' is not one of trinary, scale, raw", Printable(info.mode)));
     }
   }
   return info;
@@ -156,31 +159,32 @@ Scene ImportRosMap(const std::string& yaml_path, const RosMapImportOptions& opti
                    RosMapImportReport* report) {
   const RosMapInfo info = ParseRosMapYaml(ReadFileText(yaml_path), yaml_path);
   // The image: existence and size checks first so that OpenCV never sees a huge file.
+  // The image named as the YAML names it, escaped for a one-line message.
+  const std::string image = Printable(info.image, 4096);
   std::error_code ec;
   if (!fs::is_regular_file(info.image, ec)) {
     if (fs::is_directory(info.image, ec)) {
-      throw InputError(
-          fmt::format("{}: image: {} is a directory, not a file", yaml_path, info.image));
+      throw InputError(fmt::format("{}: image: {} is a directory, not a file", yaml_path, image));
     }
-    throw InputError(fmt::format("{}: image: no such file {}", yaml_path, info.image));
+    throw InputError(fmt::format("{}: image: no such file {}", yaml_path, image));
   }
   if (fs::file_size(info.image, ec) > kMaxInputBytes) {
-    throw InputError(fmt::format("{}: image file is larger than the {} MB limit", info.image,
-                                 kMaxInputBytes >> 20));
+    throw InputError(
+        fmt::format("{}: image file is larger than the {} MB limit", image, kMaxInputBytes >> 20));
   }
   std::string reason;
   cv::Mat img = ReadImageQuietly(info.image, &reason);
   if (img.empty()) {
-    throw InputError(fmt::format("{}: not an image OpenCV can read (PGM, PNG, ...){}", info.image,
+    throw InputError(fmt::format("{}: not an image OpenCV can read (PGM, PNG, ...){}", image,
                                  reason.empty() ? "" : ": " + reason));
   }
   if (static_cast<double>(img.total()) > kMaxPixels) {
     throw InputError(
-        fmt::format("{}: {} x {} pixels exceeds the limit", info.image, img.cols, img.rows));
+        fmt::format("{}: {} x {} pixels exceeds the limit", image, img.cols, img.rows));
   }
   if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
   if (img.depth() != CV_8U) {
-    throw InputError(fmt::format("{}: unsupported pixel type (8 or 16 bit expected)", info.image));
+    throw InputError(fmt::format("{}: unsupported pixel type (8 or 16 bit expected)", image));
   }
   // Free cells: occupancy below free_thresh, as map_server classifies them.
   const int ch = img.channels();

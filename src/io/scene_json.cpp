@@ -22,8 +22,8 @@ Scene ParseScene(const Json& j) {
   RequireObject(j, "(top level)");
   const std::string format = ReadString(RequireKey(j, "format", ""), "format");
   if (format != "asip-scene/1") {
-    throw JsonPathError("format", fmt::format("unknown format '{}', expected 'asip-scene/1'",
-                                              format));
+    throw JsonPathError(
+        "format", fmt::format("unknown format '{}', expected 'asip-scene/1'", Printable(format)));
   }
   s.wall_height = ReadNumberOr(j, "wall_height", 3.0, "");
   s.boundary = ReadPoints(RequireKey(j, "boundary", ""), "boundary");

@@ -74,6 +74,25 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
                                                 scene.wall_height, limits.max_wall_height_m));
   }
   CheckAllCoordinates(scene, limits.max_abs_coord_m);
+  // The size limits first: the checks below are not all linear in the number of points.
+  double total_length = PolylineLength(scene.boundary, true);
+  size_t total_points = scene.boundary.size();
+  for (const Wall& wall : scene.walls) {
+    total_points += wall.points.size();
+    total_length += PolylineLength(wall.points, wall.closed);
+  }
+  if (total_points > static_cast<size_t>(limits.max_points)) {
+    throw SceneError(
+        "walls", fmt::format("{} points exceed the limit of {}", total_points, limits.max_points));
+  }
+  if (total_length > limits.max_wall_length_m) {
+    throw SceneError("walls", fmt::format("{:.0f} m of walls exceeds the limit of {:.0f} m",
+                                          total_length, limits.max_wall_length_m));
+  }
+  if (scene.obstacles.size() > static_cast<size_t>(limits.max_obstacles)) {
+    throw SceneError("obstacles", fmt::format("{} obstacles exceed the limit of {}",
+                                              scene.obstacles.size(), limits.max_obstacles));
+  }
   CheckPolygon(scene.boundary, "boundary");
   const auto [lo, hi] = Bounds(scene.boundary);
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
@@ -81,14 +100,11 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     throw SceneError("boundary", fmt::format("extent {:.1f} m exceeds the limit of {:.0f} m",
                                              extent, limits.max_extent_m));
   }
-  double total_length = PolylineLength(scene.boundary, true);
-  size_t total_points = scene.boundary.size();
   const Polyline2 boundary = DedupPoints(scene.boundary, true);
 
   for (size_t w = 0; w < scene.walls.size(); ++w) {
     const Wall& wall = scene.walls[w];
     const std::string path = Idx("walls", w);
-    total_points += wall.points.size();
     if (wall.closed) {
       CheckPolygon(wall.points, path + ".points");
     } else {
@@ -103,7 +119,6 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
       const Polyline2 pts = DedupPoints(wall.points, false);
       if (pts.size() < 2) throw SceneError(path + ".points", "zero-length wall");
     }
-    total_length += PolylineLength(wall.points, wall.closed);
     for (size_t i = 0; i < wall.points.size(); ++i) {
       if (OutsideBoundary(wall.points[i], boundary)) {
         throw SceneError(Idx(path + ".points", i), "outside the boundary");
@@ -116,18 +131,6 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
         throw SceneError(Idx(path + ".points", i), "segment leaves the boundary");
       }
     }
-  }
-  if (total_length > limits.max_wall_length_m) {
-    throw SceneError("walls", fmt::format("{:.0f} m of walls exceeds the limit of {:.0f} m",
-                                          total_length, limits.max_wall_length_m));
-  }
-  if (total_points > static_cast<size_t>(limits.max_points)) {
-    throw SceneError("walls", fmt::format("{} points exceed the limit of {}", total_points,
-                                          limits.max_points));
-  }
-  if (scene.obstacles.size() > static_cast<size_t>(limits.max_obstacles)) {
-    throw SceneError("obstacles", fmt::format("{} obstacles exceed the limit of {}",
-                                              scene.obstacles.size(), limits.max_obstacles));
   }
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     const Box& b = scene.obstacles[i];

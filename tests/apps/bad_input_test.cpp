@@ -41,6 +41,15 @@ std::string Expand(std::string s, const fs::path& in, const fs::path& out) {
 }
 
 struct BadInput {
+  using Files = std::vector<std::pair<std::string, std::string>>;
+  BadInput(std::string name_, std::string args_, std::string expected_, Files files_ = {},
+           std::function<void(const fs::path&)> setup_ = {}, double max_seconds_ = 60)
+      : name(std::move(name_)),
+        args(std::move(args_)),
+        expected(std::move(expected_)),
+        files(std::move(files_)),
+        setup(std::move(setup_)),
+        max_seconds(max_seconds_) {}
   std::string name;      ///< gtest name
   std::string args;      ///< asip arguments, with {in} and {out}
   std::string expected;  ///< the whole stderr line after "asip: ", with {in} and {out}
@@ -117,6 +126,8 @@ std::vector<BadInput> Catalogue() {
         "start: expected [x, y, z]");
   scene("SceneUnknownVersion", R"({"format": "asip-scene/2", "boundary": []})",
         "format: unknown format 'asip-scene/2', expected 'asip-scene/1'");
+  scene("SceneFormatWithALineBreak", R"({"format": "asip-scene/1\nx", "boundary": []})",
+        "format: unknown format 'asip-scene/1\\nx', expected 'asip-scene/1'");
   scene("SceneNegativeHeight",
         kScene + R"("wall_height": -3, "boundary": [[0,0],[4,0],[4,4],[0,4]]})",
         "wall_height: must be positive, got -3");
@@ -179,6 +190,8 @@ std::vector<BadInput> Catalogue() {
        "viewpoints[0].yaw: not a finite number (NaN is not JSON; line 1, column 66)");
   plan("PlanPositionOverflows", kVp + R"([{"p": [2, 1e400, 1], "yaw": 0}]})",
        "viewpoints[0].p: not a finite number (1e400 overflows; line 1, column 52)");
+  plan("PlanKeyWithALineBreak", kVp + "[{\"p\": [2, 2, 1], \"yaw\": 0}], \"seg\\nments\": [{]}",
+       "line 1, column 87: not valid JSON in seg\\nments[0]");
   plan("PlanIdNotAnInteger", kVp + R"([{"id": 1.5, "p": [2, 2, 1], "yaw": 0}]})",
        "viewpoints[0].id: expected an integer");
   plan("PlanIdHuge", kVp + R"([{"id": 1e12, "p": [2, 2, 1], "yaw": 0}]})",
