@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "geometry/polygon.h"
+#include "geometry/polygon_index.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -55,19 +56,14 @@ class EndPointNodes {
   std::map<std::pair<int64_t, int64_t>, std::vector<int>> grid_;
 };
 
-bool NotOutside(const Vec2& p, const Polyline2& boundary) {
-  if (PointInPolygon(p, boundary)) return true;
-  for (size_t i = 0; i < boundary.size(); ++i) {
-    if (PointSegmentDistance(p, boundary[i], boundary[(i + 1) % boundary.size()]) <= 1e-6) {
-      return true;
-    }
-  }
-  return false;
+// Inside or within 1 um of an edge (indexed: boundaries may have many points).
+bool NotOutside(const Vec2& p, const PolygonIndex& boundary) {
+  return boundary.Contains(p) || boundary.NearEdge(p, 1e-6);
 }
 
 // Every vertex and every edge midpoint inside or on the boundary (what ValidateScene asks).
-bool Inside(const Polyline2& pts, bool closed, const Polyline2& boundary) {
-  const auto [lo, hi] = Bounds(boundary);
+bool Inside(const Polyline2& pts, bool closed, const PolygonIndex& boundary) {
+  const auto [lo, hi] = Bounds(boundary.polygon());
   const auto [plo, phi] = Bounds(pts);
   if ((plo.array() < lo.array() - 1e-6).any() || (phi.array() > hi.array() + 1e-6).any()) {
     return false;  // sticks out of the boundary's bounding box
@@ -83,11 +79,13 @@ bool Inside(const Polyline2& pts, bool closed, const Polyline2& boundary) {
 }
 
 // A point just outside a counter-clockwise boundary and within snap of it, moved 2 mm inside.
-Vec2 SnapInside(const Vec2& p, const Polyline2& ccw, double snap) {
-  if (NotOutside(p, ccw)) return p;
+Vec2 SnapInside(const Vec2& p, const PolygonIndex& index, double snap) {
+  if (NotOutside(p, index)) return p;
+  const Polyline2& ccw = index.polygon();
   double best = snap;
   Vec2 out = p;
-  for (size_t i = 0; i < ccw.size(); ++i) {
+  // Only edges within snap in y can be within snap (ascending, as a loop over all would go).
+  for (const int i : index.EdgesBetween(p.y() - snap, p.y() + snap)) {
     const Vec2& a = ccw[i];
     const Vec2& b = ccw[(i + 1) % ccw.size()];
     const double d = PointSegmentDistance(p, a, b);
@@ -239,6 +237,7 @@ Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOpt
   scene.boundary = pieces[best].points;
   Polyline2 ccw = scene.boundary;
   if (SignedArea(ccw) < 0) std::reverse(ccw.begin(), ccw.end());
+  const PolygonIndex index(ccw);
   for (size_t i = 0; i < pieces.size(); ++i) {
     if (static_cast<int>(i) == best) continue;
     DrawnPiece& p = pieces[i];
@@ -250,11 +249,11 @@ Scene SceneFromChains(const std::vector<DrawnPiece>& joined, const ChainSceneOpt
       continue;
     }
     if (!p.closed) {
-      for (Vec2& q : p.points) q = SnapInside(q, ccw, options.snap_m);
+      for (Vec2& q : p.points) q = SnapInside(q, index, options.snap_m);
       p.points = Rounded(p.points, false);
       if (p.points.size() < 2) continue;
     }
-    if (!Inside(p.points, p.closed, ccw)) {
+    if (!Inside(p.points, p.closed, index)) {
       ++rep.outside;
       continue;
     }

@@ -1,10 +1,12 @@
 // Semantic validation of a scene and its default start (see scene.h).
 #include "world/scene.h"
 
-#include <cmath>
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "geometry/polygon.h"
+#include "geometry/polygon_index.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -26,13 +28,9 @@ void CheckPolygon(const Polyline2& raw, const std::string& path) {
   if (std::abs(SignedArea(pts)) < 1e-9) throw SceneError(path, "polygon has no area");
 }
 
-bool OutsideBoundary(const Vec2& p, const Polyline2& boundary) {
-  if (PointInPolygon(p, boundary)) return false;
-  const size_t n = boundary.size();
-  for (size_t i = 0; i < n; ++i) {
-    if (PointSegmentDistance(p, boundary[i], boundary[(i + 1) % n]) <= 1e-6) return false;
-  }
-  return true;
+// Neither inside nor within 1 um of an edge (indexed: boundaries may have many points).
+bool OutsideBoundary(const Vec2& p, const PolygonIndex& boundary) {
+  return !boundary.Contains(p) && !boundary.NearEdge(p, 1e-6);
 }
 
 // Throws when a coordinate lies beyond the limit (before any geometry squares it).
@@ -100,7 +98,7 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     throw SceneError("boundary", fmt::format("extent {:.1f} m exceeds the limit of {:.0f} m",
                                              extent, limits.max_extent_m));
   }
-  const Polyline2 boundary = DedupPoints(scene.boundary, true);
+  const PolygonIndex boundary(DedupPoints(scene.boundary, true));
 
   for (size_t w = 0; w < scene.walls.size(); ++w) {
     const Wall& wall = scene.walls[w];
