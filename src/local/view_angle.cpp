@@ -136,7 +136,9 @@ bool ViewAnglePlanner::MarkBlocked(const VoxelMap& map, int key, const CameraPos
   return true;
 }
 
-int ViewAnglePlanner::MarkScanned(const VoxelMap& map, const CameraPose& pose) {
+int ViewAnglePlanner::MarkScanned(const VoxelMap& map, const CameraPose& pose,
+                                  const VoxelMap* observed) {
+  const VoxelMap& seen_free = observed ? *observed : map;
   int marked = 0;
   ForEachInRange(pose.p, [&](uint32_t s) {
     Sample& smp = samples_[s];
@@ -144,10 +146,10 @@ int ViewAnglePlanner::MarkScanned(const VoxelMap& map, const CameraPose& pose) {
     if (!InView(frustum_, pose, surface_.CellCentre(smp.cell), surface_.CellNormal(smp.cell))) {
       return;
     }
-    // Scanned only through space the map has observed free: an unobserved voxel may hide part
-    // of an obstacle the sparse LiDAR has not yet met.
-    if (!RayFree(map, pose.p, s,
-                 options_.scanned_needs_observed ? UnknownAs::kOccupied : UnknownAs::kFree)) {
+    // Scanned only through space the sensors have observed free: an unobserved voxel may hide
+    // part of an obstacle the sparse LiDAR has not yet met.
+    if (!RayFree(map, pose.p, s, UnknownAs::kFree)) return;
+    if (options_.scanned_needs_observed && !RayFree(seen_free, pose.p, s, UnknownAs::kOccupied)) {
       return;
     }
     smp.scanned = true;

@@ -33,8 +33,9 @@ struct ViewAngleOptions {
   /// A viewpoint counts as blocked when at least this fraction of its nominal cells is hidden
   /// by occupied voxels of the live map [-].
   double blocked_fraction = 0.02;
-  /// A cell counts as scanned only when its whole ray runs through voxels observed free
-  /// (false: unobserved voxels count as free, as they do for the candidate scores).
+  /// A cell counts as scanned only when its whole ray runs through voxels observed free in
+  /// the `observed` map given to MarkScanned (false: unobserved voxels count as free, as they
+  /// do for the candidate scores).
   bool scanned_needs_observed = true;
 };
 
@@ -63,9 +64,11 @@ class ViewAnglePlanner {
   /// viewpoint is blocked (blocked_fraction). `key` identifies the viewpoint for caching.
   bool MarkBlocked(const VoxelMap& map, int key, const CameraPose& nominal);
 
-  /// Lowers to score_scanned every sampled cell the camera sees from `pose` in `map`.
+  /// Lowers to score_scanned every sampled cell the camera sees from `pose` in `map`; with
+  /// scanned_needs_observed and an `observed` map, the ray must also run through voxels that
+  /// map has observed free (the occupancy map that the sensors' free rays update).
   /// Returns the number of cells newly marked.
-  int MarkScanned(const VoxelMap& map, const CameraPose& pose);
+  int MarkScanned(const VoxelMap& map, const CameraPose& pose, const VoxelMap* observed = nullptr);
 
   /// The weighted argmax over the candidate angles from position p with the nominal angle
   /// phi_nominal (pitch 0), or phi_nominal when no candidate passes min_score / min_gain.

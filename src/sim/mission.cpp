@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "local/bspline_optimizer.h"
+#include "sensing/depth_camera.h"
 #include "sensing/voxel_map.h"
 
 namespace asip {
@@ -57,6 +58,10 @@ void CheckOptions(const SimOptions& o) {
     throw std::invalid_argument(
         "simulate: first viewpoint, wall-time limit and noise must not be negative");
   }
+  if (!(o.depth_hz >= 0) || (o.depth_hz > 0 && (o.depth_width <= 0 || o.depth_height <= 0))) {
+    throw std::invalid_argument(
+        "simulate: depth camera rate must not be negative, its size positive");
+  }
   if (o.lidar_horizontal_beams <= 0 || o.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
@@ -81,6 +86,9 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["record_hz"] = o.record_hz;
   j["lidar_horizontal_beams"] = o.lidar_horizontal_beams;
   j["lidar_vertical_beams"] = o.lidar_vertical_beams;
+  j["depth_hz"] = o.depth_hz;
+  j["depth_width"] = o.depth_width;
+  j["depth_height"] = o.depth_height;
   j["lidar_insert_range_m"] = o.lidar_insert_range_m;
   j["uav_radius_m"] = o.uav_radius_m;
   j["v_max"] = o.v_max;
@@ -150,6 +158,11 @@ class Flight {
     phys_dt_ = 1.0 / o.physics_hz;
     ctrl_every_ = Every(o.physics_hz, o.control_hz);
     lidar_every_ = Every(o.physics_hz, o.lidar_hz);
+    if (o.depth_hz > 0) {
+      depth_ = DepthFromCamera(o.camera, o.depth_width, o.depth_height);
+      depth_.noise_std_m = o.lidar_noise_std_m;
+      depth_every_ = Every(o.physics_hz, o.depth_hz);
+    }
     field_every_ = Every(o.physics_hz, o.field_hz);
     record_every_ = Every(o.physics_hz, o.record_hz);
     p_ = StartOf(truth);
@@ -285,7 +298,8 @@ class Flight {
         yaw_goal_ = vp.yaw;
         view_settled_ = true;
       } else if (adapter_ && step_ % view_every_ == 0) {
-        const ViewDecision d = adapter_->Update(obstacles_, CameraPose{p_, yaw_, 0.0}, vps, i);
+        const ViewDecision d =
+            adapter_->Update(obstacles_, map_, CameraPose{p_, yaw_, 0.0}, vps, i);
         yaw_goal_ = d.yaw;
         view_settled_ = !d.adapted;
       } else if (!adapter_) {
@@ -390,14 +404,18 @@ class Flight {
     if (contact && !in_contact_) ++result_.collisions;
     in_contact_ = contact;
     if (step_ % lidar_every_ == 0) Sense();
+    if (depth_every_ > 0 && step_ % depth_every_ == 0) SenseDepth();
     if (step_ % field_every_ == 0) field_.Update(p_);
     if (step_ % record_every_ == 0) Record();
   }
 
   // One scan into the live map; its returns also into the obstacle map, where they stay: a
   // static world's surfaces are not erased by later rays grazing past them.
-  void Sense() {
-    const Scan scan = SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_, &rng_);
+  void Sense() { Insert(SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_, &rng_)); }
+  void SenseDepth() { Insert(SimulateDepth(world_, CameraPose{p_, yaw_, 0.0}, depth_, &rng_)); }
+
+  // A scan into the live map; its returns also into the obstacle map.
+  void Insert(const Scan& scan) {
     map_.InsertScan(scan);
     for (size_t i = 0; i < scan.points.size(); ++i) {
       if (!scan.hit[i]) continue;
@@ -422,9 +440,11 @@ class Flight {
   RayCaster world_;
   Solids solids_;
   LidarModel lidar_;
-  VoxelMap map_;        // log-odds map of the LiDAR (SPEC section 6)
-  VoxelMap obstacles_;  // reference walls and every LiDAR return so far: what the planners avoid
-  VoxelMap hits_;       // LiDAR returns only (no reference walls): what the LiDAR revealed
+  DepthCameraModel depth_;
+  int depth_every_ = 0;  // 0: no depth camera
+  VoxelMap map_;         // log-odds map of the LiDAR (SPEC section 6)
+  VoxelMap obstacles_;   // reference walls and every LiDAR return so far: what the planners avoid
+  VoxelMap hits_;        // LiDAR returns only (no reference walls): what the LiDAR revealed
   VoxelMapField field_;
   MpcController mpc_;
   std::mt19937_64 rng_;                 // LiDAR range noise

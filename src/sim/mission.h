@@ -18,13 +18,16 @@
 namespace asip {
 
 struct SimOptions {
-  double physics_hz = 50.0;            ///< double-integrator integration rate [Hz]
-  double control_hz = 10.0;            ///< MPC rate; its step is the MPC dt [Hz]
-  double lidar_hz = 10.0;              ///< LiDAR scans inserted into the map [Hz]
-  double field_hz = 5.0;               ///< distance window recomputations [Hz]
-  double record_hz = 10.0;             ///< trajectory samples written to the run [Hz]
-  int lidar_horizontal_beams = 90;     ///< beams per ring (reduced from the Mid-360's for speed)
-  int lidar_vertical_beams = 16;       ///< rings between the model's elevation limits
+  double physics_hz = 50.0;         ///< double-integrator integration rate [Hz]
+  double control_hz = 10.0;         ///< MPC rate; its step is the MPC dt [Hz]
+  double lidar_hz = 10.0;           ///< LiDAR scans inserted into the map [Hz]
+  double field_hz = 5.0;            ///< distance window recomputations [Hz]
+  double record_hz = 10.0;          ///< trajectory samples written to the run [Hz]
+  int lidar_horizontal_beams = 90;  ///< beams per ring (reduced from the Mid-360's for speed)
+  int lidar_vertical_beams = 16;    ///< rings between the model's elevation limits
+  double depth_hz = 5.0;            ///< depth camera frames into the map; 0: no depth camera [Hz]
+  int depth_width = 32;             ///< depth image columns (rays across the camera's HFOV)
+  int depth_height = 24;            ///< depth image rows (rays across the VFOV)
   double lidar_insert_range_m = 10.0;  ///< returns beyond it are inserted as free up to it [m]
   double uav_radius_m = 0.3;           ///< clearance below which a step is a collision [m]
   double v_max = 1.0;                  ///< speed limit [m/s]

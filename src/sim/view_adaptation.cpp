@@ -59,10 +59,11 @@ ViewAdapter::ViewAdapter(const Scene& scene, const CameraModel& camera, double c
   }
 }
 
-ViewDecision ViewAdapter::Update(const VoxelMap& map, const CameraPose& pose,
-                                 const std::vector<Viewpoint>& viewpoints, size_t current) {
+ViewDecision ViewAdapter::Update(const VoxelMap& map, const VoxelMap& observed,
+                                 const CameraPose& pose, const std::vector<Viewpoint>& viewpoints,
+                                 size_t current) {
   const auto t0 = std::chrono::steady_clock::now();
-  planner_.MarkScanned(map, pose);
+  planner_.MarkScanned(map, pose, &observed);
   const size_t end = std::min(viewpoints.size(),
                               current + static_cast<size_t>(options_.planner.lookahead_viewpoints));
   for (size_t i = current; i < end; ++i) {

@@ -46,7 +46,9 @@ class ViewAdapter {
   /// One decision at the update rate while flying toward viewpoints[current]: marks what the
   /// camera sees from `pose` as scanned, checks that viewpoint and the next lookahead - 1 for
   /// blocking in `map`, and returns the yaw to command (the nominal one when nothing is gained).
-  ViewDecision Update(const VoxelMap& map, const CameraPose& pose,
+  /// `map` holds what the planners avoid (occupied voxels); `observed` the sensors' log-odds
+  /// map, whose free rays tell what the camera could really see through.
+  ViewDecision Update(const VoxelMap& map, const VoxelMap& observed, const CameraPose& pose,
                       const std::vector<Viewpoint>& viewpoints, size_t current);
 
   /// A position within max_offset_m of viewpoint vp (sideways along its view, or back) from
