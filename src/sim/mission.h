@@ -64,6 +64,10 @@ struct SimOptions {
 
 nlohmann::ordered_json SimOptionsToJson(const SimOptions& o);
 
+/// @throws std::invalid_argument for non-positive rates, limits or tolerances, negative
+/// counts, offsets or noise, or bad sensor sizes.
+void ValidateSimOptions(const SimOptions& o);
+
 /// A planned viewpoint the mission skipped, and why.
 struct Unreachable {
   int viewpoint = 0;  ///< plan viewpoint id
