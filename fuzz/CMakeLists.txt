@@ -34,7 +34,7 @@ pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 # The parsers and what they stand on, instrumented for coverage and the sanitizers.
 file(GLOB layer_srcs CONFIGURE_DEPENDS ${ASIP_ROOT}/src/geometry/*.cpp ${ASIP_ROOT}/src/world/*.cpp)
-set(io_srcs json_util scene_json plan_json ros_map raster_outline dxf_import dxf_chains)
+set(io_srcs json_util scene_json plan_json ros_map map_image raster_outline dxf_import dxf_chains)
 list(TRANSFORM io_srcs PREPEND ${ASIP_ROOT}/src/io/)
 list(TRANSFORM io_srcs APPEND .cpp)
 add_library(asip_parsers STATIC ${layer_srcs} ${io_srcs})

@@ -4,15 +4,12 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "io/json_util.h"
+#include "io/map_image.h"
 #include "io/raster_outline.h"
 #include "world/solids.h"
 
@@ -20,9 +17,6 @@ namespace asip {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Largest image accepted, pixels (a 1,000 m map at 2.5 cm).
-constexpr double kMaxPixels = 4e8;
 
 std::string LineOf(const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
@@ -46,30 +40,6 @@ double ReadDouble(const YAML::Node& n, const std::string& file, const char* key)
     Fail(file, n, key, fmt::format("not a finite number: {}", Printable(n.Scalar())));
   }
   return v;
-}
-
-// cv::imread reports a decoding failure on std::cerr and returns an empty image. The text is
-// caught here (single-threaded use) so that the error stays one line; its reason, e.g.
-// "Unexpected end of input stream", goes into `reason`.
-cv::Mat ReadImageQuietly(const std::string& path, std::string* reason) {
-  std::ostringstream sink;
-  std::streambuf* const old = std::cerr.rdbuf(sink.rdbuf());
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    sink << "error: (" << e.code << ") " << e.err;
-  }
-  std::cerr.rdbuf(old);
-  // "... error: (-2:Unspecified error) Unexpected end of input stream in function 'readBlock'"
-  const std::string text = sink.str();
-  const size_t at = text.find("error: (");
-  const size_t from = at == std::string::npos ? at : text.find(") ", at);
-  if (from != std::string::npos) {
-    *reason = text.substr(from + 2, text.find(" in function", from) - from - 2);
-    reason->erase(std::remove(reason->begin(), reason->end(), '\n'), reason->end());
-  }
-  return img;
 }
 
 double Round1mm(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }
@@ -172,16 +142,7 @@ Scene ImportRosMap(const std::string& yaml_path, const RosMapImportOptions& opti
     throw InputError(
         fmt::format("{}: image file is larger than the {} MB limit", image, kMaxInputBytes >> 20));
   }
-  std::string reason;
-  cv::Mat img = ReadImageQuietly(info.image, &reason);
-  if (img.empty()) {
-    throw InputError(fmt::format("{}: not an image OpenCV can read (PGM, PNG, ...){}", image,
-                                 reason.empty() ? "" : ": " + reason));
-  }
-  if (static_cast<double>(img.total()) > kMaxPixels) {
-    throw InputError(
-        fmt::format("{}: {} x {} pixels exceeds the limit", image, img.cols, img.rows));
-  }
+  cv::Mat img = ReadMapImage(info.image, image);
   if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
   if (img.depth() != CV_8U) {
     throw InputError(fmt::format("{}: unsupported pixel type (8 or 16 bit expected)", image));

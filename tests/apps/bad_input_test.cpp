@@ -75,6 +75,9 @@ const std::string kPgm = [] {
   return "P5\n20 16\n255\n" + px;
 }();
 
+// PNG signature and the start of the IHDR chunk (length 13, "IHDR").
+const std::string kPngHead = std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
+
 std::string Dxf(const std::string& entities, const std::string& header = "") {
   std::string s;
   if (!header.empty()) s += "  0\nSECTION\n  2\nHEADER\n" + header + "  0\nENDSEC\n";
@@ -236,10 +239,19 @@ std::vector<BadInput> Catalogue() {
                "{in}/map.yaml: image: {in}/map.pgm is a directory, not a file",
                {{"map.yaml", kYaml}, {"map.pgm", "<dir>"}}});
   ros("RosImageTruncated", kYaml,
-      "{in}/map.pgm: not an image OpenCV can read (PGM, PNG, ...): Unexpected end of input stream",
+      "{in}/map.pgm: not an image OpenCV can read: Unexpected end of input stream",
       kPgm.substr(0, 20));
-  ros("RosImageNotAnImage", kYaml, "{in}/map.pgm: not an image OpenCV can read (PGM, PNG, ...)",
+  ros("RosImageNotAnImage", kYaml, "{in}/map.pgm: not a PGM, PNG or BMP image",
       "hello, I am text\n");
+  ros("RosImageOtherFormat", kYaml, "{in}/map.pgm: not a PGM, PNG or BMP image",
+      "GIF89a\x14\0\x10\0");
+  // A PNG whose header promises 100,000 x 100,000 pixels: refused before decoding.
+  ros("RosImageHugeHeader", kYaml,
+      "{in}/map.pgm: 100000 x 100000 pixels exceeds the limit of 1e+08 pixels and 400 MB decoded",
+      kPngHead + std::string("\0\x01\x86\xa0\0\x01\x86\xa0\x08\0\0\0\0", 13));
+  // A PNG cut inside its header chunk: libpng's complaint does not reach stderr.
+  ros("RosImagePngCutShort", kYaml, "{in}/map.pgm: not an image OpenCV can read",
+      kPngHead + std::string("\0\0\0\x14\0\0\0\x10\x08\0\0\0\0\x12\x34", 15));
   ros("RosYamlTruncated", "image: map.pgm\nresolution: 0.1\norigin: [0, 0",
       "{in}/map.yaml: line 3, column 1: not valid YAML (end of sequence flow not found)");
   ros("RosYamlNotAMapping", "- image\n- map.pgm\n",

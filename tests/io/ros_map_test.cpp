@@ -135,7 +135,7 @@ TEST_F(TempDir, YamlErrorsNameTheLine) {
             std::string::npos);
   std::ofstream(dir_ / "junk.pgm") << "not an image";
   EXPECT_NE(ErrorOf(Yaml("image: junk.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"))
-                .find("junk.pgm: not an image OpenCV can read"),
+                .find("junk.pgm: not a PGM, PNG or BMP image"),
             std::string::npos);
 }
 
