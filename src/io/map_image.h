@@ -7,8 +7,9 @@
 
 namespace asip {
 
-/// Largest map image accepted: pixels (10,000 x 10,000, a 500 m map at 5 cm; the tracing
-/// needs about 13 bytes per pixel) and decoded bytes (pixels x channels x bytes per sample).
+/// Largest map image accepted: pixels (10,000 x 10,000, a 500 m map at 5 cm; importing a
+/// 5,000 x 5,000 map peaks at 0.73 GB in the ASan build) and decoded bytes (pixels x channels
+/// x bytes per sample).
 constexpr double kMaxMapPixels = 1e8;
 constexpr double kMaxMapImageBytes = 4e8;
 
