@@ -19,6 +19,10 @@ namespace {
 
 constexpr double kMaxRadiusM = 1000.0;  // arcs beyond the scene extent limit are refused
 constexpr double kMaxCoordM = 1e6;      // |coordinate| beyond this is not a floor plan
+// A bulge arc longer than the walls a scene may hold is refused before it is sampled.
+const double kMaxArcM = SceneLimits{}.max_wall_length_m;
+// Sampling stops past the points a scene may hold (each piece is counted as it is drawn).
+const size_t kMaxPoints = static_cast<size_t>(SceneLimits{}.max_points);
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -116,7 +120,7 @@ class Reader : public DL_CreationAdapter {
     Add({Vec2(d.x1, d.y1) * unit_, Vec2(d.x2, d.y2) * unit_}, false, "LINE");
   }
   void addArc(const DL_ArcData& d) override {
-    if (!Wanted()) return;
+    if (too_many_points || !Wanted()) return;
     if (!Radius(d.radius, "ARC")) return;
     double a0 = d.angle1, a1 = d.angle2;
     while (a1 <= a0) a1 += 360.0;
@@ -125,7 +129,7 @@ class Reader : public DL_CreationAdapter {
     Add(Mirror(std::move(pts)), false, "ARC");
   }
   void addCircle(const DL_CircleData& d) override {
-    if (!Wanted()) return;
+    if (too_many_points || !Wanted()) return;
     if (!Radius(d.radius, "CIRCLE")) return;
     Polyline2 pts =
         SampleArc(Vec2(d.cx, d.cy) * unit_, d.radius * unit_, 0, 2 * kPi, o_.arc_chord_m);
@@ -164,7 +168,7 @@ class Reader : public DL_CreationAdapter {
     entity_line_ = poly_.line;
     Polyline2 pts;
     const size_t n = poly_.v.size();
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < n && !too_many_points; ++i) {
       if (!Finite(poly_.v[i].x(), poly_.v[i].y())) {
         Skip("POLYLINE vertex is not a finite number");
         entity_line_ = line;
@@ -174,10 +178,22 @@ class Reader : public DL_CreationAdapter {
       if (i == 0) pts.push_back(p);
       if (i + 1 < n || poly_.closed) {
         const Vec2 q = poly_.v[(i + 1) % n] * unit_;
-        const double b = std::isfinite(poly_.bulge[i]) ? poly_.bulge[i] : 0.0;
-        for (const Vec2& r : BulgeArc(p, q, std::clamp(b, -1e3, 1e3), o_.arc_chord_m)) {
+        const double b =
+            std::clamp(std::isfinite(poly_.bulge[i]) ? poly_.bulge[i] : 0.0, -1e3, 1e3);
+        // Arc length of the bulge: chord x (theta / 2) / sin(theta / 2), theta = 4 atan(b).
+        const double half = 2.0 * std::atan(std::abs(b));
+        const double arc = half > 1e-9 ? (q - p).norm() * half / std::sin(half) : 0.0;
+        if (!(arc <= kMaxArcM) || (p.cwiseAbs().array() > kMaxCoordM).any() ||
+            (q.cwiseAbs().array() > kMaxCoordM).any()) {
+          Skip(fmt::format("POLYLINE has a vertex beyond {:g} m or an arc longer than {:g} m",
+                           kMaxCoordM, kMaxArcM));
+          entity_line_ = line;
+          return;
+        }
+        for (const Vec2& r : BulgeArc(p, q, b, o_.arc_chord_m)) {
           pts.push_back(r);
         }
+        too_many_points = pts.size() + points_ > kMaxPoints;
       }
     }
     if (poly_.closed && pts.size() > 1) pts.pop_back();  // the closing point repeats the first
@@ -188,6 +204,7 @@ class Reader : public DL_CreationAdapter {
   }
 
   std::vector<DrawnPiece> pieces;
+  bool too_many_points = false;  // more than kMaxPoints drawn: nothing more is sampled
   int entities = 0, skipped = 0, ignored_ = 0, insunits_ = -1;
   std::string first_problem;
 
@@ -237,6 +254,9 @@ class Reader : public DL_CreationAdapter {
     if (first_problem.empty()) first_problem = fmt::format("line {}: {}", entity_line_, what);
   }
   void Add(Polyline2 pts, bool closed, const char* what) {
+    points_ += pts.size();
+    if (points_ > kMaxPoints) too_many_points = true;
+    if (too_many_points) return;
     for (const Vec2& p : pts) {
       if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > kMaxCoordM ||
           std::abs(p.y()) > kMaxCoordM) {
@@ -257,6 +277,7 @@ class Reader : public DL_CreationAdapter {
   double unit_;
   std::vector<std::string> layers_;
   int pairs_ = 0, zero_line_ = 0, entity_line_ = 0;
+  size_t points_ = 0;  // drawn so far
   bool in_block_ = false, in_poly_ = false, mirror_ = false;
   Poly poly_;
 };
@@ -326,6 +347,10 @@ Scene ImportDxf(const std::string& path, const DxfImportOptions& options, DxfImp
   Reader reader(options, unit);
   if (!DL_Dxf().in(path, &reader)) throw InputError(fmt::format("{}: dxflib cannot read it", path));
   reader.Flush();
+  if (reader.too_many_points) {
+    throw InputError(fmt::format("{}: the drawing has more than the {} points a scene may hold",
+                                 path, kMaxPoints));
+  }
   rep.entities = reader.entities;
   rep.skipped = reader.skipped;
   rep.ignored = reader.ignored_;

@@ -292,6 +292,21 @@ std::vector<BadInput> Catalogue() {
       "line 5: LINE has a coordinate that is not finite or beyond 1e+06 m (nothing else drawable)");
   dxf("DxfHugeRadius", Dxf("  0\nCIRCLE\n  8\n0\n 10\n0\n 20\n0\n 40\n1e9\n"),
       "line 5: CIRCLE radius 1e+09 m exceeds 1000 m (nothing else drawable)");
+  dxf("DxfHugeBulgeArc",
+      Dxf("  0\nLWPOLYLINE\n  8\n0\n 90\n2\n 70\n0\n 10\n0\n 20\n0\n 42\n0.4\n 10\n900000\n "
+          "20\n0\n"),
+      "line 5: POLYLINE has a vertex beyond 1e+06 m or an arc longer than 20000 m (nothing else "
+      "drawable)");
+  {
+    // 45 circles of 1,000 m radius: 1.1 million points in 0.25 m chords, beyond the 10^6 a
+    // scene may hold; refused while drawing, before any geometry.
+    std::string circles;
+    for (int i = 0; i < 45; ++i) {
+      circles += "  0\nCIRCLE\n  8\n0\n 10\n" + std::to_string(i) + "\n 20\n0\n 40\n1000\n";
+    }
+    dxf("DxfTooManyPoints", Dxf(circles),
+        "the drawing has more than the 1000000 points a scene may hold");
+  }
   dxf("DxfNoEntities", Dxf(""),
       "no drawable entities (LINE, LWPOLYLINE, POLYLINE, ARC, CIRCLE) in model space");
   dxf("DxfUnsupportedUnits", Dxf(room, "  9\n$INSUNITS\n 70\n3\n"),
