@@ -91,6 +91,14 @@ class Flight {
       depth_.noise_std_m = o.lidar_noise_std_m;
       depth_every_ = Every(o.physics_hz, o.depth_hz);
     }
+    if (o.down_hz > 0) {
+      down_.hfov_deg = down_.vfov_deg = o.down_fov_deg;
+      down_.width = down_.height = o.down_rays;
+      down_.range_min_m = 0.05;
+      down_.range_max_m = o.down_range_m;
+      down_.noise_std_m = o.lidar_noise_std_m;
+      down_every_ = Every(o.physics_hz, o.down_hz);
+    }
     field_every_ = Every(o.physics_hz, o.field_hz);
     record_every_ = Every(o.physics_hz, o.record_hz);
     p_ = StartOf(truth);
@@ -100,6 +108,7 @@ class Flight {
     }
     result_.min_clearance_m = std::numeric_limits<double>::infinity();
     Sense();
+    if (down_every_ > 0) SenseDown();
     field_.Update(p_);
     Record();
   }
@@ -170,7 +179,7 @@ class Flight {
       }
       if (step_ % ctrl_every_ == 0) {
         if (AnyOccupiedWithin(hits_, goal, o_.uav_radius_m)) {
-          return fmt::format("inside an obstacle seen by the LiDAR (a return within {:g} m)",
+          return fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
                              o_.uav_radius_m);
         }
         follow.Advance(p_);
@@ -191,7 +200,7 @@ class Flight {
                               map_.FirstOccupied(p_, goal).has_value() &&
                               AnyOccupiedWithin(hits_, goal, o_.inside_probe_m);
           return fmt::format("{}no progress for {:g} s",
-                             hidden ? "inside an obstacle seen by the LiDAR: " : "",
+                             hidden ? "inside an obstacle seen by the sensors: " : "",
                              give_up_after_s);
         }
         if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run == 5) {
@@ -333,6 +342,7 @@ class Flight {
     in_contact_ = contact;
     if (step_ % lidar_every_ == 0) Sense();
     if (depth_every_ > 0 && step_ % depth_every_ == 0) SenseDepth();
+    if (down_every_ > 0 && step_ % down_every_ == 0) SenseDown();
     if (step_ % field_every_ == 0) field_.Update(p_);
     if (step_ % record_every_ == 0) Record();
   }
@@ -341,6 +351,9 @@ class Flight {
   // static world's surfaces are not erased by later rays grazing past them.
   void Sense() { Insert(SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_, &rng_)); }
   void SenseDepth() { Insert(SimulateDepth(world_, CameraPose{p_, yaw_, 0.0}, depth_, &rng_)); }
+  void SenseDown() {
+    Insert(SimulateDepth(world_, CameraPose{p_, yaw_, -0.5 * kPi}, down_, &rng_));
+  }
 
   // A scan into the live map; its returns also into the obstacle map.
   void Insert(const Scan& scan) {
@@ -370,9 +383,11 @@ class Flight {
   LidarModel lidar_;
   DepthCameraModel depth_;
   int depth_every_ = 0;  // 0: no depth camera
-  VoxelMap map_;         // log-odds map of the LiDAR (SPEC section 6)
-  VoxelMap obstacles_;   // reference walls and every LiDAR return so far: what the planners avoid
-  VoxelMap hits_;        // LiDAR returns only (no reference walls): what the LiDAR revealed
+  DepthCameraModel down_;
+  int down_every_ = 0;  // 0: no down sensor
+  VoxelMap map_;        // log-odds map of the LiDAR (SPEC section 6)
+  VoxelMap obstacles_;  // reference walls and every LiDAR return so far: what the planners avoid
+  VoxelMap hits_;       // sensor returns only (no reference walls): what the sensors revealed
   VoxelMapField field_;
   MpcController mpc_;
   std::mt19937_64 rng_;                 // LiDAR range noise

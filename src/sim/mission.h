@@ -28,6 +28,13 @@ struct SimOptions {
   double depth_hz = 5.0;            ///< depth camera frames into the map; 0: no depth camera [Hz]
   int depth_width = 32;             ///< depth image columns (rays across the camera's HFOV)
   int depth_height = 24;            ///< depth image rows (rays across the VFOV)
+  /// Downward range sensor (a small ToF array under the UAV, as on optical-flow modules): the
+  /// LiDAR's lowest ring is 7 degrees below the horizon and the camera looks level, so without
+  /// it a box top under the UAV stays unseen and a descent lands on it. 0: none [Hz]
+  double down_hz = 10.0;
+  int down_rays = 8;                   ///< rays per side of the down sensor's square pattern
+  double down_fov_deg = 60.0;          ///< the down sensor's field of view on each axis [deg]
+  double down_range_m = 8.0;           ///< the down sensor's farthest return [m]
   double lidar_insert_range_m = 10.0;  ///< returns beyond it are inserted as free up to it [m]
   double uav_radius_m = 0.3;           ///< clearance below which a step is a collision [m]
   double v_max = 1.0;                  ///< speed limit [m/s]

@@ -25,6 +25,12 @@ void ValidateSimOptions(const SimOptions& o) {
     throw std::invalid_argument(
         "simulate: depth camera rate must not be negative, its size positive");
   }
+  if (!(o.down_hz >= 0) || (o.down_hz > 0 && (o.down_rays <= 0 || !(o.down_fov_deg > 0) ||
+                                              o.down_fov_deg >= 180 || !(o.down_range_m > 0)))) {
+    throw std::invalid_argument(
+        "simulate: down sensor rate must not be negative, its rays and range positive, its "
+        "field of view in (0, 180) deg");
+  }
   if (o.lidar_horizontal_beams <= 0 || o.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
@@ -42,6 +48,10 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["depth_hz"] = o.depth_hz;
   j["depth_width"] = o.depth_width;
   j["depth_height"] = o.depth_height;
+  j["down_hz"] = o.down_hz;
+  j["down_rays"] = o.down_rays;
+  j["down_fov_deg"] = o.down_fov_deg;
+  j["down_range_m"] = o.down_range_m;
   j["lidar_insert_range_m"] = o.lidar_insert_range_m;
   j["uav_radius_m"] = o.uav_radius_m;
   j["v_max"] = o.v_max;

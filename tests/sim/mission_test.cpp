@@ -103,6 +103,30 @@ TEST(Mission, ViewpointInsideHiddenBoxIsSkippedWithItsReason) {
   EXPECT_EQ(list[0]["id"], 0);
 }
 
+// The soak's one collision (config 1, seed 784954): over a hidden 1.3 m box at 2.2 m, facing
+// away, then down to a viewpoint inside it. The LiDAR's lowest ring (-7 deg) and the level
+// camera never see the box top under the UAV, which descended onto it.
+TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
+  Scene s = Room(12, 6);
+  s.obstacles.push_back({Vec3(5.0, 2.0, 0.0), Vec3(7.0, 4.0, 1.3)});
+  s.start.z() = 2.2;  // from 0.9 m above, the -7 deg ring meets the top only 7.3 m away
+  const Plan plan =
+      StraightPlan(s.start, {Vp(0, Vec3(6, 3, 2.2), -1.5708), Vp(1, Vec3(6, 3.5, 0.8), -1.5708),
+                             Vp(2, Vec3(9, 3, 1.0), 0.0)});
+  SimOptions blind;
+  blind.down_hz = 0;
+  const SimResult without = RunMission(s, plan, blind);
+  EXPECT_GT(without.collisions, 0) << "the scene no longer tests the blind spot";
+  const SimResult r = RunMission(s, plan);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(r.min_clearance_m, 0.3);
+  ASSERT_EQ(r.unreachable.size(), 1u);
+  EXPECT_EQ(r.unreachable[0].viewpoint, 1);
+  EXPECT_NE(r.unreachable[0].reason.find("inside an obstacle"), std::string::npos)
+      << r.unreachable[0].reason;
+  EXPECT_EQ(r.run.visits.size(), 2u);
+}
+
 TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
   GeneratorOptions g;
   g.config = 1;
@@ -129,6 +153,9 @@ TEST(Mission, BadOptionsThrow) {
   SimOptions o;
   o.physics_hz = 0;
   EXPECT_THROW(RunMission(Room(5, 5), Plan{}, o), std::invalid_argument);
+  SimOptions down;
+  down.down_fov_deg = 180;
+  EXPECT_THROW(RunMission(Room(5, 5), Plan{}, down), std::invalid_argument);
 }
 
 }  // namespace
