@@ -14,13 +14,14 @@
 #include "io/occlusion_report.h"
 #include "io/plan_options_json.h"
 #include "io/progress.h"
+#include "io/sim_options_json.h"
 
 namespace asip::cli {
 
 namespace {
 
 struct MissionArgs {
-  std::string configs = "1-5", json, config;
+  std::string configs = "1-5", json, config, sim_config;
   MissionBenchOptions o;
   bool quiet = false;
 };
@@ -34,6 +35,8 @@ void AddCommonOptions(CLI::App* cmd, MissionArgs* a) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--config", a->config, "JSON planning options");
+  cmd->add_option("--sim-config", a->sim_config,
+                  "JSON simulator options for every mission (the keys of a run's settings.sim)");
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
 }
@@ -42,6 +45,7 @@ void Run(const MissionArgs& a, bool soak) {
   MissionBenchOptions o = a.o;
   o.configs = ParseConfigList(a.configs);
   o.plan = LoadPlanOptions(a.config);
+  o.sim = LoadSimOptions(a.sim_config);  // each mission's noise seed (soak: noise, window) is drawn
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
                                       : o.configs.size() * static_cast<size_t>(o.instances);
   ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
@@ -68,6 +72,7 @@ void WriteOcclusionFigures(const OcclusionBenchOptions& o, const OcclusionScenar
   for (ViewAdaptation mode : {ViewAdaptation::kNominal, ViewAdaptation::kYaw}) {
     SimOptions so = o.sim;
     so.adapt = mode != ViewAdaptation::kNominal;
+    so.view_adaptation = ViewAdaptation::kYaw;  // whatever the config's mode
     SimResult r = RunMission(setup.truth, setup.window, so);
     const RunMetrics m = FillRunMetrics(setup.truth, &r);
     const PlanOrRun input{r.run};
@@ -87,7 +92,7 @@ void AddBenchOcclusion(CLI::App& bench) {
   auto* cmd = bench.add_subcommand(
       "occlusion", "Occluded-region coverage: nominal vs adaptive view angle (and position)");
   struct Args {
-    std::string configs = "1-5", json, config, figure;
+    std::string configs = "1-5", json, config, sim_config, figure;
     OcclusionBenchOptions o;
     bool quiet = false;
   };
@@ -105,6 +110,9 @@ void AddBenchOcclusion(CLI::App& bench) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--config", a->config, "JSON planning options");
+  cmd->add_option("--sim-config", a->sim_config,
+                  "JSON simulator options (the keys of a run's settings.sim; the view "
+                  "adaptation is set per flight)");
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_option("--figure", a->figure,
                   "Folder for occlusion_{nominal,adaptive}.{svg,png} of the first scenario");
@@ -113,6 +121,7 @@ void AddBenchOcclusion(CLI::App& bench) {
     OcclusionBenchOptions o = a->o;
     o.configs = ParseConfigList(a->configs);
     o.plan = LoadPlanOptions(a->config);
+    o.sim = LoadSimOptions(a->sim_config);
     ProgressBar bar("bench occlusion", static_cast<size_t>(o.scenarios), a->quiet);
     const OcclusionBenchReport report =
         RunOcclusionBench(o, [&bar](int done, int, const OcclusionScenario& s) {

@@ -11,6 +11,7 @@
 #include "io/plan_json.h"
 #include "io/progress.h"
 #include "io/scene_json.h"
+#include "io/sim_options_json.h"
 #include "sim/mission.h"
 
 namespace asip::cli {
@@ -19,7 +20,7 @@ void AddSimulate(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("simulate", "Closed-loop flight in the true world (obstacles included)");
   struct Args {
-    std::string scene, plan, out;
+    std::string scene, plan, out, sim_config;
     bool no_adapt = false;
     bool quiet = false, no_timing = false;
     double noise_m = 0.0;
@@ -31,6 +32,9 @@ void AddSimulate(CLI::App& app) {
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
   cmd->add_option("--plan", a->plan,
                   "Plan to fly (asip-plan/1); default: plan the scene with asip");
+  cmd->add_option("--sim-config", a->sim_config,
+                  "JSON simulator options (the keys of a run's settings.sim); the flags below "
+                  "override them");
   cmd->add_flag("--no-adapt", a->no_adapt, "Hold the nominal view angle (no adaptation)");
   cmd->add_option("--view-adaptation", a->view,
                   "nominal, yaw (the adaptive view angle) or yaw+position (also shift the "
@@ -50,17 +54,22 @@ void AddSimulate(CLI::App& app) {
   cmd->add_flag("--no-timing", a->no_timing,
                 "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
     const Scene scene = LoadScene(a->scene);
+    // The file's options, then the flags given on the command line.
+    SimOptions so = LoadSimOptions(a->sim_config);
+    const auto given = [cmd](const char* flag) { return cmd->count(flag) > 0; };
+    if (given("--view-adaptation")) {
+      so.view_adaptation = ParseViewAdaptation(a->view);
+      so.adapt = true;
+    }
+    if (a->no_adapt) so.adapt = false;
+    if (given("--max-viewpoints")) so.max_viewpoints = a->max_viewpoints;
+    if (given("--first-viewpoint")) so.first_viewpoint = a->first_viewpoint;
+    if (given("--lidar-noise-m")) so.lidar_noise_std_m = a->noise_m;
+    if (given("--seed")) so.noise_seed = a->seed;
     const Plan plan =
         a->plan.empty() ? PlanScene(scene, "asip", GlobalPlanOptions{}) : LoadPlan(a->plan);
-    SimOptions so;
-    so.adapt = !a->no_adapt;
-    so.view_adaptation = ParseViewAdaptation(a->view);
-    so.max_viewpoints = a->max_viewpoints;
-    so.first_viewpoint = a->first_viewpoint;
-    so.lidar_noise_std_m = a->noise_m;
-    so.noise_seed = a->seed;
     std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints
     so.progress = [&bar, a](size_t done, size_t total) {
       if (!bar) bar = std::make_unique<ProgressBar>("simulate", total, a->quiet);

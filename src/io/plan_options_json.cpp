@@ -4,51 +4,16 @@
 #include <fmt/format.h>
 
 #include "io/json_util.h"
+#include "io/options_json_internal.h"
 
 namespace asip {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Reads j[key] into *out when present, within [lo, hi].
-template <typename T>
-void Read(const Json& j, const std::string& path, const char* key, double lo, double hi, T* out) {
-  if (!j.is_object() || !j.contains(key)) return;
-  const std::string p = JoinPath(path, key);
-  const Json& v = j.at(key);
-  if constexpr (std::is_same_v<T, bool>) {
-    *out = ReadBool(v, p);
-  } else {
-    const double x = std::is_integral_v<T> ? static_cast<double>(ReadInt(v, p)) : ReadNumber(v, p);
-    if (x < lo || x > hi) throw JsonPathError(p, fmt::format("{} is outside [{}, {}]", x, lo, hi));
-    *out = static_cast<T>(x);
-  }
-}
-
-const Json& Section(const Json& j, const std::string& path, const char* key) {
-  static const Json kEmpty = Json::object();
-  if (!j.contains(key)) return kEmpty;
-  RequireObject(j.at(key), JoinPath(path, key));
-  return j.at(key);
-}
-
-// Reads j[key] into *out when present: a non-empty array of numbers, each within [lo, hi].
-void ReadList(const Json& j, const std::string& path, const char* key, double lo, double hi,
-              std::vector<double>* out) {
-  if (!j.is_object() || !j.contains(key)) return;
-  const std::string p = JoinPath(path, key);
-  RequireArray(j.at(key), p);
-  if (j.at(key).empty()) throw JsonPathError(p, "must not be empty");
-  std::vector<double> v;
-  for (size_t i = 0; i < j.at(key).size(); ++i) {
-    const double x = ReadNumber(j.at(key)[i], IndexPath(p, i));
-    if (x < lo || x > hi) {
-      throw JsonPathError(IndexPath(p, i), fmt::format("{} is outside [{}, {}]", x, lo, hi));
-    }
-    v.push_back(x);
-  }
-  *out = std::move(v);
-}
+using io_internal::Read;
+using io_internal::ReadList;
+using io_internal::Section;
 
 // The options the two baselines share, from their config section (path p).
 template <typename Options>

@@ -361,6 +361,16 @@ std::vector<BadInput> Catalogue() {
   flag("FlagPlanConfigOutOfRange", plan_room + " --config {in}/cfg.json",
        "{in}/cfg.json: uav.radius_m: -1 is outside [0.01, 5]",
        {{"s.json", kRoom}, {"cfg.json", R"({"uav": {"radius_m": -1}})"}});
+  const std::string simulate_room = "simulate {in}/s.json --out {out}/run.json --sim-config ";
+  flag("FlagSimConfigMissing", simulate_room + "{in}/none.json", "{in}/none.json: no such file",
+       {{"s.json", kRoom}});
+  flag("FlagSimConfigWrongType", simulate_room + "{in}/sim.json",
+       "{in}/sim.json: v_max: expected a number, got a string",
+       {{"s.json", kRoom}, {"sim.json", R"({"v_max": "fast"})"}});
+  flag("FlagSimConfigUnknownKey",
+       "bench soak --missions 1 --json {out}/soak.json --sim-config {in}/sim.json",
+       "{in}/sim.json: view.planner.min_scor: unknown key (did you mean 'min_score'?)",
+       {{"sim.json", R"({"view": {"planner": {"min_scor": 5}}})"}});
   return c;
 }
 

@@ -1,0 +1,25 @@
+// The simulator's options from a JSON config file (`asip simulate --sim-config FILE`, the
+// mission benches), with the keys SimOptionsToJson writes, so a run's `settings.sim` can be
+// fed back as a config.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/mission.h"
+
+namespace asip {
+
+/// Overrides the fields of `base` present in j: the keys of SimOptionsToJson, the sections
+/// `view` (with `view.planner`), `mpc`, `follow` and `map` included; `view_adaptation` is
+/// "nominal", "yaw" or "yaw+position" (a mode other than nominal also sets `adapt`, and
+/// contradicts `adapt: false`). Then ValidateSimOptions.
+/// @throws InputError "FILE: KEY.PATH: what is wrong" for an unknown key, a wrong type, a
+/// non-finite number or a value out of range, and "FILE: simulate: ..." when the whole fails
+/// ValidateSimOptions.
+SimOptions SimOptionsFromJson(const nlohmann::ordered_json& j, const std::string& file,
+                              SimOptions base = {});
+/// Reads a config file; the defaults when path is empty.
+SimOptions LoadSimOptions(const std::string& path);
+
+}  // namespace asip
