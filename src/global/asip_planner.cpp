@@ -157,6 +157,37 @@ std::vector<int> ReorderCluster(int entry, const std::vector<int>& members,
   return out;
 }
 
+// Pattern viewpoints dropped for want of a path rather than of room (a closed room, a blocked
+// corridor): when no standoff of the scan is usable but one has room, the viewpoint is
+// unreachable and listed, at the largest such standoff, with the reason. The others stay in
+// *dropped (no room at any standoff, or room only at one its segment did not choose).
+std::vector<UnreachableViewpoint> CutOff(const PlanningContext& ctx,
+                                         std::vector<SegmentViewpoint>* dropped,
+                                         const ViewpointOptions& o) {
+  const double clearance = o.uav_radius_m + o.margin_m;
+  std::vector<UnreachableViewpoint> out;
+  std::vector<SegmentViewpoint> kept;
+  for (const SegmentViewpoint& sv : *dropped) {
+    const Vec2 n(-std::cos(sv.yaw), -std::sin(sv.yaw));  // the segment's normal
+    const Vec2 on_surface = Xy(sv.p) - sv.standoff_m * n;
+    bool usable = false, cut = false;
+    for (double d = o.standoff_m; d >= o.min_standoff_m - 1e-9 && !usable; d -= o.standoff_step_m) {
+      const Vec2 xy = on_surface + d * n;
+      usable = ctx.Usable(xy, clearance);
+      const bool room = !ctx.solids().InsideSolid(xy) && ctx.solids().Clearance(xy) >= clearance &&
+                        ctx.travel().grid().ComponentOf(xy) >= 0;
+      if (!usable && room && !cut) {
+        cut = true;
+        out.push_back({Vec3(xy.x(), xy.y(), sv.p.z()), sv.yaw, ctx.WhyUnusable(xy, clearance)});
+      }
+    }
+    if (usable && cut) out.pop_back();
+    if (usable || !cut) kept.push_back(sv);
+  }
+  *dropped = std::move(kept);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::ordered_json AsipOptionsToJson(const AsipOptions& o) {
@@ -199,8 +230,11 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   lap("segmentation");
   const double clearance = o.viewpoints.uav_radius_m + o.viewpoints.margin_m;
   const PositionCheck usable = [&](const Vec2& xy) { return ctx.Usable(xy, clearance); };
-  const ViewpointSet pattern =
+  ViewpointSet pattern =
       GenerateViewpoints(segs, usable, ts.wall_height, ctx.options().camera, o.viewpoints);
+  std::vector<UnreachableViewpoint> cut_off =
+      CutOff(ctx, &pattern.dropped_viewpoints, o.viewpoints);
+  pattern.dropped -= static_cast<int>(cut_off.size());
   std::vector<Candidate> vps;
   for (const SegmentViewpoint& sv : pattern.viewpoints) {
     Candidate c;
@@ -278,6 +312,7 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   lap("gaps_and_pruning");
   // Reachability from the start; unreachable viewpoints are listed, not flown.
   PlanDraft draft;
+  draft.unreachable = std::move(cut_off);
   std::vector<Vec3> pts = {ctx.start()};
   for (const Candidate& c : vps) pts.push_back(c.vp.p);
   std::vector<double> dist = ctx.travel().DistanceMatrix(pts);

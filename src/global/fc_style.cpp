@@ -53,6 +53,7 @@ Plan PlanFcStyle(const PlanningContext& ctx, const FcStyleOptions& o, double t0_
 
   PlanDraft draft;
   BaselineViewpoints vps = SplitReachable(ctx, subspaces, candidates, picks, &draft);
+  ListCutOff(ctx, o.candidates, o.cover, covered, &draft);  // closed-off rooms, with reasons
 
   // Time cost: max(travel / v_max, |dyaw| / yaw_rate_max) between viewpoints; travel time
   // alone from the start and to the sub-space centres, which have no yaw.

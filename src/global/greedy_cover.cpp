@@ -55,12 +55,13 @@ std::vector<int> SampleColumns(const TargetSurface& ts, double step) {
 }
 
 std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
-                                              const SurfaceCandidateOptions& o) {
+                                              const SurfaceCandidateOptions& o, bool cut_off) {
   const TargetSurface& ts = ctx.surface();
   const FreeGrid& grid = ctx.travel().grid();
   const double clearance = ctx.options().travel.uav_radius_m + o.margin_m;
   const int region = grid.ComponentOf(Xy(ctx.start()));
   std::vector<CoverCandidate> out;
+  if (cut_off && region < 0) return out;  // none: the others then keep every region
   std::vector<uint32_t> seen;
   for (int c : SampleColumns(ts, o.sample_step_m)) {
     const Vec2& q = ts.columns[c].xy;
@@ -68,7 +69,9 @@ std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
     for (double d : o.distances_m) {
       const Vec2 xy = q + d * n;
       if (ctx.solids().InsideSolid(xy) || ctx.solids().Clearance(xy) < clearance) continue;
-      if (!grid.IsFree(xy) || (region >= 0 && grid.ComponentOf(xy) != region)) continue;
+      if (!grid.IsFree(xy)) continue;
+      const bool other_region = region >= 0 && grid.ComponentOf(xy) != region;
+      if (other_region != cut_off) continue;
       for (double z : o.heights_m) {
         for (double off_deg : o.yaw_offsets_deg) {
           CoverCandidate cand;
@@ -93,6 +96,19 @@ std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
     }
   }
   return out;
+}
+
+void ListCutOff(const PlanningContext& ctx, const SurfaceCandidateOptions& o,
+                const GreedyCoverOptions& cover, std::vector<uint8_t> covered, PlanDraft* draft) {
+  const std::vector<CoverCandidate> cut = SurfaceCandidates(ctx, o, true);
+  std::vector<std::vector<uint32_t>> sets;
+  for (const CoverCandidate& c : cut) sets.push_back(c.seen);
+  std::vector<int> pool(cut.size());
+  std::iota(pool.begin(), pool.end(), 0);
+  const double clearance = ctx.options().travel.uav_radius_m + o.margin_m;
+  for (int i : GreedySetCover(sets, pool, CellAreas(ctx.surface()), &covered, cover)) {
+    draft->unreachable.push_back({cut[i].p, cut[i].yaw, ctx.WhyUnusable(Xy(cut[i].p), clearance)});
+  }
 }
 
 std::vector<int> GreedySetCover(const std::vector<std::vector<uint32_t>>& sets,

@@ -34,9 +34,11 @@ struct CoverCandidate {
 /// along the sample's normal at height z, facing the sample (plus each yaw offset); with
 /// mean_direction_yaw, it then turns to the area-weighted mean direction of the cells it sees.
 /// Kept only when it keeps uav_radius + margin_m from every solid, its travel raster cell is
-/// free and in the start's region, and it sees at least one cell.
+/// free and in the start's region, and it sees at least one cell. With `cut_off`, instead the
+/// ones that would be kept but for lying in another region (a closed room, a blocked corridor).
 std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& context,
-                                              const SurfaceCandidateOptions& options = {});
+                                              const SurfaceCandidateOptions& options = {},
+                                              bool cut_off = false);
 
 /// The indices of the surface samples' columns (for tests and figures).
 std::vector<int> SampleColumns(const TargetSurface& surface, double sample_step_m);
@@ -57,6 +59,12 @@ std::vector<int> GreedySetCover(const std::vector<std::vector<uint32_t>>& sets,
                                 const std::vector<int>& pool, const std::vector<double>& cell_area,
                                 std::vector<uint8_t>* covered,
                                 const GreedyCoverOptions& options = {});
+
+/// Lists why the cells still unflagged in `covered` that only free space closed off from the
+/// start can see go unseen: the cut-off candidates greedily chosen over them are appended to
+/// draft->unreachable with the reason (not flown; a plan without them would say nothing).
+void ListCutOff(const PlanningContext& context, const SurfaceCandidateOptions& options,
+                const GreedyCoverOptions& cover, std::vector<uint8_t> covered, PlanDraft* draft);
 
 /// Drops chosen sets whose area seen by no other chosen set is at most max_unique_m2,
 /// smallest sets first; returns the kept ones in their original order.

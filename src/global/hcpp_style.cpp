@@ -61,6 +61,7 @@ Plan PlanHcppStyle(const PlanningContext& ctx, const HcppStyleOptions& o, double
 
   PlanDraft draft;
   const BaselineViewpoints vps = SplitReachable(ctx, subspaces, candidates, picks, &draft);
+  ListCutOff(ctx, o.candidates, o.cover, covered, &draft);  // closed-off rooms, with reasons
   const SubspaceTour tour = SequenceBySubspace(vps.travel, vps.subspace, k_count, o.tour, order);
   AppendTour(tour, vps, &draft);
 

@@ -1,6 +1,8 @@
 // Shared planning context and plan assembly (see planning_context.h).
 #include "global/planning_context.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -22,6 +24,22 @@ bool PlanningContext::Usable(const Vec2& xy, double clearance) const {
   if (solids_.InsideSolid(xy) || solids_.Clearance(xy) < clearance) return false;
   const int region = travel_.grid().ComponentOf(xy);
   return region >= 0 && region == start_region_;
+}
+
+std::string PlanningContext::WhyUnusable(const Vec2& xy, double clearance) const {
+  if (solids_.InsideSolid(xy)) return "inside a wall";
+  if (solids_.Clearance(xy) < clearance) {
+    return fmt::format("closer than {:g} m to a wall", clearance);
+  }
+  const int region = travel_.grid().ComponentOf(xy);
+  if (region < 0) return "not in the free space of the travel grid";
+  if (start_region_ < 0) {
+    return "no collision-free path from the start (the start has no free space around it)";
+  }
+  if (region != start_region_) {
+    return "no collision-free path from the start (free space closed off from it)";
+  }
+  return "";
 }
 
 std::vector<std::vector<uint32_t>> PlanningContext::SeenSets(

@@ -39,6 +39,9 @@ class PlanningContext {
   /// Whether a UAV can hover at xy and fly there from the start: at least `clearance` from
   /// every solid edge, in a free travel-grid cell of the start's region.
   bool Usable(const Vec2& xy, double clearance) const;
+  /// Why Usable(xy, clearance) is false ("" when it is true): inside a solid, too near one,
+  /// or free but in a region the start cannot reach (a closed room, a blocked corridor).
+  std::string WhyUnusable(const Vec2& xy, double clearance) const;
 
   /// Cells seen from each pose, in the reference map.
   std::vector<std::vector<uint32_t>> SeenSets(const std::vector<CameraPose>& poses) const;

@@ -96,7 +96,7 @@ TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
     nodes_.push_back(c);
   }
   // Links between mutually visible corners, then Dijkstra from every corner (bounded by
-  // route_radius_ in large scenes).
+  // route_radius_ in large scenes, and to the nearest settle_max corners in dense ones).
   const int m = num_nodes();
   std::vector<std::vector<std::pair<int, double>>> links(m);
   for (int i = 0; i < m; ++i) {
@@ -108,19 +108,22 @@ TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
     }
   }
   routes_.assign(m, {});
+  const int64_t settle_max = std::max<int64_t>(64, options.max_routes / std::max(1, m));
   std::vector<double> dist(m, kInf);
-  std::vector<int> pred(m, -1), touched;
+  std::vector<int> pred(m, -1), touched, settled;
   using Item = std::pair<double, int>;
   for (int src = 0; src < m; ++src) {
     std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
     dist[src] = 0.0;
     pred[src] = src;
     touched = {src};
+    settled.clear();
     heap.push({0.0, src});
-    while (!heap.empty()) {
+    while (!heap.empty() && static_cast<int64_t>(settled.size()) < settle_max) {
       const auto [d, u] = heap.top();
       heap.pop();
       if (d > dist[u]) continue;
+      settled.push_back(u);  // final: its route (through settled corners only) is the shortest
       for (const auto& [v, w] : links[u]) {
         const double nd = d + w;
         if (nd < dist[v] && nd <= route_radius_) {
@@ -131,9 +134,9 @@ TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
         }
       }
     }
-    std::sort(touched.begin(), touched.end());
+    std::sort(settled.begin(), settled.end());
+    for (int v : settled) routes_[src].push_back({v, dist[v], pred[v]});
     for (int v : touched) {
-      routes_[src].push_back({v, dist[v], pred[v]});
       dist[v] = kInf;
       pred[v] = -1;
     }

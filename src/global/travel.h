@@ -3,6 +3,7 @@
 // of inflated wall corners. Distances feed the TSP; paths become the plan's polyline.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct TravelOptions {
   double route_radius_m = 40.0;  ///< longest corner route searched, m (large scenes)
   double pair_radius_m = 25.0;   ///< exact travel only between points this close, m (large scenes)
   int max_grid_fields = 64;      ///< grid Dijkstra fallbacks per matrix; beyond: 1.5 x straight
+  /// Corner routes kept in all (24 bytes each). With m corners, each corner's Dijkstra stops
+  /// after settling max_routes / m of them (at least 64), its nearest by route length: exact
+  /// for scenes of up to sqrt(max_routes) corners (about 2,200; a 16x config-5 scene has
+  /// 4,500 within 40 m route radii), bounded in memory and time beyond (2,000 short walls
+  /// make 21,000 corners). Pairs left without a corner route fall back to the grid.
+  int64_t max_routes = 5'000'000;
 };
 
 /// Travel lengths and paths between points of the free space of one scene's reference map.

@@ -87,13 +87,35 @@ double Solids::Clearance(const Vec2& p) const {
   for (size_t i = 0; i < nb; ++i) {
     best = std::min(best, PointSegmentDistance(p, boundary_[i], boundary_[(i + 1) % nb]));
   }
-  for (size_t k = 0; k < outlines_.size(); ++k) {
-    const auto& [lo, hi] = bounds_[k];
-    const Vec2 d = (lo - p).cwiseMax(p - hi).cwiseMax(Vec2::Zero());
-    if (d.norm() >= best) continue;
-    const Polyline2& poly = outlines_[k].polygon;
-    for (size_t i = 0; i < poly.size(); ++i) {
-      best = std::min(best, PointSegmentDistance(p, poly[i], poly[(i + 1) % poly.size()]));
+  // Outlines bucket ring by bucket ring outward from p's (clamped) bucket: every bucket of
+  // ring r lies at least (r - 1) bucket sides from p, so the search stops once that exceeds
+  // the nearest edge found (a scan of every outline made each query O(walls)). An outline
+  // spanning several buckets may be measured more than once, which does not change the min.
+  auto clamped = [&](double v, int n) {  // bucket index, clamped before the cast (NaN: 0)
+    const double f = std::floor(v / bucket_m_);
+    return f >= n ? n - 1 : (f >= 0 ? static_cast<int>(f) : 0);
+  };
+  const int bx = clamped(p.x() - origin_.x(), nx_), by = clamped(p.y() - origin_.y(), ny_);
+  auto visit = [&](int x, int y) {
+    for (int k : buckets_[y * nx_ + x]) {
+      const auto& [lo, hi] = bounds_[k];
+      const Vec2 d = (lo - p).cwiseMax(p - hi).cwiseMax(Vec2::Zero());
+      if (d.norm() >= best) continue;
+      const Polyline2& poly = outlines_[k].polygon;
+      for (size_t i = 0; i < poly.size(); ++i) {
+        best = std::min(best, PointSegmentDistance(p, poly[i], poly[(i + 1) % poly.size()]));
+      }
+    }
+  };
+  const int rings = std::max(nx_, ny_);
+  for (int r = 0; r <= rings && (r - 1) * bucket_m_ < best; ++r) {
+    for (int y = std::max(0, by - r); y <= std::min(ny_ - 1, by + r); ++y) {
+      if (y == by - r || y == by + r) {  // top and bottom rows of the ring: all of them
+        for (int x = std::max(0, bx - r); x <= std::min(nx_ - 1, bx + r); ++x) visit(x, y);
+      } else {  // rows between: the two ends
+        if (bx - r >= 0) visit(bx - r, y);
+        if (bx + r < nx_) visit(bx + r, y);
+      }
     }
   }
   return best;

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "world/generator.h"
 #include "world/plan.h"
 #include "world/solids.h"
 
@@ -85,6 +86,45 @@ TEST(Travel, ClosedOffRegionIsUnreachable) {
   const TravelGraph g(s);
   EXPECT_EQ(g.Distance({2, 5, 1}, {8, 5, 1}), std::numeric_limits<double>::infinity());
   EXPECT_TRUE(g.Path({2, 5, 1}, {8, 5, 1}).empty());
+}
+
+TEST(Travel, RouteBudgetKeepsPathsClearAndDistancesConsistent) {
+  // With the smallest budget (64 corners per Dijkstra) routes run out early: pairs fall back to
+  // the grid, still collision-free, and the matrix still agrees with the pairwise distances.
+  GeneratorOptions go;
+  go.config = 5;
+  go.seed = 2;
+  const Scene s = GenerateScene(go);
+  TravelOptions o;
+  o.max_routes = 1;
+  const TravelGraph g(s, o);
+  const TravelGraph exact(s);
+  ASSERT_GT(g.num_nodes(), 64);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.6, 29.4);
+  std::vector<Vec3> pts;
+  while (pts.size() < 30) {
+    const Vec3 p(u(rng), u(rng), 1.0);
+    if (g.IsFree(Xy(p)) && g.grid().ComponentOf(Xy(p)) == g.grid().ComponentOf(Vec2(1, 1))) {
+      pts.push_back(p);
+    }
+  }
+  const std::vector<double> m = g.DistanceMatrix(pts);
+  int differ = 0;  // pairs the budget changed (else the test would not exercise it)
+  for (size_t i = 0; i < pts.size(); ++i) {
+    for (size_t j = i + 1; j < pts.size(); ++j) {
+      const double d = g.Distance(pts[i], pts[j]);
+      differ += std::abs(d - exact.Distance(pts[i], pts[j])) > 1e-6;
+      ASSERT_TRUE(std::isfinite(d));
+      EXPECT_GE(d, (pts[j] - pts[i]).norm() - 1e-9);
+      EXPECT_GE(d, 0.9 * exact.Distance(pts[i], pts[j]));  // grid paths may cut a corner node
+      EXPECT_NEAR(m[i * pts.size() + j], d, 1e-9);
+      const std::vector<Vec3> path = g.Path(pts[i], pts[j]);
+      ASSERT_GE(path.size(), 2u);
+      ExpectClear(s, path, 0.3);
+    }
+  }
+  EXPECT_GT(differ, 0);
 }
 
 }  // namespace
