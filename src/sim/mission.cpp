@@ -199,8 +199,14 @@ class Flight {
           const bool hidden = map_.State(goal) != VoxelState::kFree &&
                               map_.FirstOccupied(p_, goal).has_value() &&
                               AnyOccupiedWithin(hits_, goal, o_.inside_probe_m);
+          // ... and a goal that the live map's grid search cannot reach is closed off.
+          const bool closed_off =
+              !hidden && BuildGuidePath({p_, goal}, field_, GuideOptions(0.0)).size() < 2;
           return fmt::format("{}no progress for {:g} s",
-                             hidden ? "inside an obstacle seen by the sensors: " : "",
+                             hidden       ? "inside an obstacle seen by the sensors: "
+                             : closed_off ? "no path on the live map (obstacles the sensors "
+                                            "found close it off): "
+                                          : "",
                              give_up_after_s);
         }
         if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run == 5) {
@@ -267,16 +273,22 @@ class Flight {
   const Vec3& position() const { return p_; }
 
  private:
+  // The guide search and the static planner with the UAV's radius, limits and `margin` [m].
+  BsplineOptimizerOptions GuideOptions(double margin) const {
+    BsplineOptimizerOptions bo;
+    bo.uav_radius = o_.uav_radius_m;
+    bo.safety_margin = margin;
+    bo.search.z_max = truth_.wall_height - 0.3;
+    bo.v_max = o_.v_max;
+    bo.a_max = o_.a_max;
+    return bo;
+  }
+
   // The collision-free polyline through `waypoints` on the live map, or the waypoints
   // themselves when the grid search finds none (the MPC still keeps clear).
   std::vector<Vec3> Guide(const std::vector<Vec3>& waypoints) {
     if (waypoints.size() < 2) return waypoints;
-    BsplineOptimizerOptions bo;
-    bo.uav_radius = o_.uav_radius_m;
-    bo.safety_margin = o_.guide_margin_m;
-    bo.search.z_max = truth_.wall_height - 0.3;
-    bo.v_max = o_.v_max;
-    bo.a_max = o_.a_max;
+    BsplineOptimizerOptions bo = GuideOptions(o_.guide_margin_m);
     std::vector<Vec3> guide = BuildGuidePath(waypoints, field_, bo);
     if (guide.size() < 2) {  // in a tight spot: any path that keeps the radius
       bo.safety_margin = 0.0;

@@ -127,6 +127,20 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
   EXPECT_EQ(r.run.visits.size(), 2u);
 }
 
+// A hidden box across the whole room: the viewpoints behind it are closed off on the live
+// map once the sensors have seen its face, and say so.
+TEST(Mission, ViewpointsBehindAHiddenWallAreReportedClosedOff) {
+  Scene s = Room(12, 6);
+  s.obstacles.push_back({Vec3(5.0, 0.0, 0.0), Vec3(6.0, 6.0, 3.0)});
+  const Plan plan = StraightPlan(s.start, {Vp(0, Vec3(3, 3, 1), 0.0), Vp(1, Vec3(9, 3, 1), 0.0)});
+  const SimResult r = RunMission(s, plan);
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_EQ(r.unreachable.size(), 1u);
+  EXPECT_EQ(r.unreachable[0].viewpoint, 1);
+  EXPECT_NE(r.unreachable[0].reason.find("no path on the live map"), std::string::npos)
+      << r.unreachable[0].reason;
+}
+
 TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
   GeneratorOptions g;
   g.config = 1;
