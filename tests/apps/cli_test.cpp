@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "test_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -18,18 +20,14 @@ struct Result {
   std::string out, err;
 };
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using asip::test::Slurp;
 
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("asip_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("asip_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -108,7 +106,8 @@ TEST_F(Cli, BadScenesGiveOneLineAndStatusTwo) {
               "bad.json: walls[0].thickness: negative thickness -1");
   ExpectError(Run("render " + P("bad.json") + " --out " + P("x.svg")), "negative thickness");
   EXPECT_FALSE(fs::exists(P("x.svg")));
-  ExpectError(Run("evaluate " + P("missing.json") + " " + P("plan.json")), "missing.json: no such file");
+  ExpectError(Run("evaluate " + P("missing.json") + " " + P("plan.json")),
+              "missing.json: no such file");
   ExpectError(Run("evaluate " + dir_.string() + " " + P("plan.json")), "is a directory");
 }
 
@@ -167,12 +166,15 @@ TEST_F(Cli, BadPlansGiveOneLineAndStatusTwo) {
 }
 
 TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {
-  ExpectError(Run("generate --config 7 --seed 1 --out " + P("g.json")), "--config: 7 is not one of 1..5");
+  ExpectError(Run("generate --config 7 --seed 1 --out " + P("g.json")),
+              "--config: 7 is not one of 1..5");
   EXPECT_FALSE(fs::exists(P("g.json")));
   ExpectError(Run("generate --config 5 --bogus --out " + P("g.json")), "--bogus");
   ExpectError(Run("generate --config five --out " + P("g.json")), "five");
   ExpectError(Run("generate --config 1 --out " + P("no/such/dir/g.json")), "does not exist");
-  ExpectError(Run("frobnicate"), "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, simulate, render, import, export, bench, demo)");
+  ExpectError(Run("frobnicate"),
+              "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, simulate, "
+              "render, import, export, bench, demo)");
   ExpectError(Run(""), "subcommand is required");
   Write("room.json", kRoom);
   ExpectError(Run("render " + P("room.json") + " --out " + P("x.pdf")),
@@ -194,8 +196,8 @@ TEST_F(Cli, RenderDrawsAPlanWithLegendAndScale) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string svg = Slurp(P("f.svg"));
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  for (const char* s : {"target face, seen", "target face, unseen", "viewpoint and yaw",
-                        "x [m]", "y [m]", "coverage 23.75 %", " m</text>", "</svg>"}) {
+  for (const char* s : {"target face, seen", "target face, unseen", "viewpoint and yaw", "x [m]",
+                        "y [m]", "coverage 23.75 %", " m</text>", "</svg>"}) {
     EXPECT_NE(svg.find(s), std::string::npos) << s;
   }
 }
@@ -215,10 +217,13 @@ TEST_F(Cli, ImportRosMapAndDxfThenExport) {
   EXPECT_EQ(nlohmann::json::parse(Slurp(P("m.plan")))["fileType"], "Plan");
   ASSERT_EQ(Run("export " + P("plan.json") + " --format csv --out " + P("v.csv")).status, 0);
   EXPECT_EQ(Slurp(P("v.csv")), "id,x,y,z,yaw\n0,2.000,2.000,1.000,0.000000\n");
-  ASSERT_EQ(Run("export " + P("plan.json") + " --format ply --scene " + P("r12.json") +
-                " --out " + P("c.ply")).status, 0);
+  ASSERT_EQ(Run("export " + P("plan.json") + " --format ply --scene " + P("r12.json") + " --out " +
+                P("c.ply"))
+                .status,
+            0);
   EXPECT_EQ(Slurp(P("c.ply")).rfind("ply\nformat ascii 1.0\n", 0), 0u);
-  ASSERT_EQ(Run("render " + P("r12.json") + " " + P("plan.json") + " --out " + P("f.png")).status, 0);
+  ASSERT_EQ(Run("render " + P("r12.json") + " " + P("plan.json") + " --out " + P("f.png")).status,
+            0);
   EXPECT_EQ(Slurp(P("f.png")).substr(1, 3), "PNG");
 }
 
@@ -229,8 +234,9 @@ TEST_F(Cli, ImportAndExportErrorsGiveOneLineAndNoFile) {
   Write("notes.txt", "hello");
   ExpectError(Run("import " + P("notes.txt") + " --out " + P("s.json")),
               "notes.txt: unknown input type '.txt'");
-  Write("open.dxf", "  0\nSECTION\n  2\nENTITIES\n  0\nLINE\n  8\n0\n 10\n0\n 20\n0\n 11\n5\n"
-                    " 21\n0\n  0\nENDSEC\n  0\nEOF\n");
+  Write("open.dxf",
+        "  0\nSECTION\n  2\nENTITIES\n  0\nLINE\n  8\n0\n 10\n0\n 20\n0\n 11\n5\n"
+        " 21\n0\n  0\nENDSEC\n  0\nEOF\n");
   ExpectError(Run("import " + P("open.dxf") + " --out " + P("s.json")),
               "open.dxf: no closed outline to use as the boundary (1 open chains)");
   ExpectError(Run("import " + P("open.dxf") + " --units parsec --out " + P("s.json")),

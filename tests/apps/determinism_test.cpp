@@ -7,16 +7,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using asip::test::Slurp;
 
 class Determinism : public ::testing::Test {
  protected:

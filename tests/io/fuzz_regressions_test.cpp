@@ -14,18 +14,14 @@
 #include "io/plan_json.h"
 #include "io/ros_map.h"
 #include "io/scene_json.h"
+#include "test_files.h"
 
 namespace asip {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using asip::test::Slurp;
 
 // The files of a target in the regression folder and in the seed corpus.
 std::vector<fs::path> InputsOf(const std::string& target) {
