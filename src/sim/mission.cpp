@@ -397,8 +397,8 @@ class Flight {
   int depth_every_ = 0;  // 0: no depth camera
   DepthCameraModel down_;
   int down_every_ = 0;  // 0: no down sensor
-  VoxelMap map_;        // log-odds map of the LiDAR (SPEC section 6)
-  VoxelMap obstacles_;  // reference walls and every LiDAR return so far: what the planners avoid
+  VoxelMap map_;        // log-odds map of the range sensors (SPEC section 6)
+  VoxelMap obstacles_;  // reference walls and every sensor return so far: what the planners avoid
   VoxelMap hits_;       // sensor returns only (no reference walls): what the sensors revealed
   VoxelMapField field_;
   MpcController mpc_;
