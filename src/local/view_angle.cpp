@@ -229,11 +229,18 @@ ViewDecision ViewAnglePlanner::Decide(const VoxelMap& map, const Vec3& p,
   CandidateScores(map, p, phi_nominal, &total, &occluded, &d.cells_considered);
   const int k = options_.candidates;
   const double bin = 2.0 * kPi / k;
-  const int best = static_cast<int>(std::max_element(total.begin(), total.end()) - total.begin());
+  // The weighted argmax among the candidates that see at least min_score of occluded cells
+  // (the global argmax may see only ordinary cells while another angle sees the occluded ones).
+  int best = -1;
+  for (int i = 0; i < k; ++i) {
+    if (occluded[i] >= options_.min_score && (best < 0 || total[i] > total[best])) best = i;
+  }
   // The nominal angle's own sum (its nearest bin would differ by up to half a bin).
   const int nominal_bin = static_cast<int>(std::lround(WrapAngle(phi_nominal) / bin) + k) % k;
   d.nominal_score = total[nominal_bin];
   d.score = d.nominal_score;
+  if (best < 0)
+    best = static_cast<int>(std::max_element(total.begin(), total.end()) - total.begin());
   d.occluded_score = occluded[best];
   if (occluded[best] >= options_.min_score && total[best] >= options_.min_gain * d.nominal_score &&
       best != nominal_bin) {

@@ -27,7 +27,7 @@ struct ViewAngleOptions {
   /// (score_occluded x cells x weight); below it the nominal yaw is kept [-].
   double min_score = 20.0;
   double min_gain = 1.05;  ///< ... and beats the nominal angle's weighted sum by this factor [-]
-  int cell_stride = 2;     ///< the planner scores every k-th cell column and row [-]
+  int cell_stride = 1;     ///< the planner scores every k-th cell column and row [-]
   double ray_end_margin_m = 0.12;  ///< rays stop this far in front of the cell's face [m]
   int lookahead_viewpoints = 3;    ///< viewpoints, from the current one, checked for blocking
   /// A viewpoint counts as blocked when at least this fraction of its nominal cells is hidden

@@ -168,6 +168,33 @@ TEST(ViewAngle, ScannedNeedsObservedSpace) {
   EXPECT_GT(lax.MarkScanned(unknown, kNominal), 50);
 }
 
+// The chosen angle is the weighted argmax among the candidates that see occluded cells, even
+// when another angle, seeing only ordinary cells, sums more (regression: the gate used to be
+// tested on the global argmax alone, and the nominal angle was kept).
+TEST(ViewAngle, TurnsTowardOccludedCellsWhenTheGlobalArgmaxSeesNone) {
+  Fixture f;
+  f.Occupy(Vec3(4.5, 5.2, 0.0), Vec3(5.5, 5.6, 2.0));
+  ViewAngleOptions o;
+  o.cell_stride = 2;  // fewer occluded samples: the case needs them to sum less than the wall
+  ViewAnglePlanner planner(f.surface, f.reference, CameraModel{}, o);
+  ASSERT_TRUE(planner.MarkBlocked(f.map, 7, kNominal));
+  // From (3, 3) facing the wall y = 0, its cells already scanned; the box's shadow on y = 6
+  // (x = 4.4 to 5.6) lies at bearings of 49 to 65 degrees, the unscanned wall x = 0 at 180.
+  const Vec3 p(3, 3, 1.5);
+  const double nominal = -kPi / 2;
+  planner.MarkScanned(f.map, {p, nominal});
+  std::vector<double> total, occluded;
+  planner.CandidateScores(f.map, p, nominal, &total, &occluded);
+  const size_t global = std::max_element(total.begin(), total.end()) - total.begin();
+  ASSERT_LT(occluded[global], o.min_score);  // the precondition of the case
+  const ViewDecision d = planner.Decide(f.map, p, nominal);
+  EXPECT_TRUE(d.adapted);
+  EXPECT_GE(d.occluded_score, o.min_score);
+  EXPECT_LT(d.score, total[global]);
+  EXPECT_GE(d.score, o.min_gain * d.nominal_score);
+  EXPECT_LE(std::abs(WrapAngle(d.yaw - DegToRad(57))), DegToRad(43.5));
+}
+
 TEST(ViewAngle, RejectsBadOptions) {
   Fixture f;
   ViewAngleOptions o;
