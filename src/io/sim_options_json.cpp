@@ -47,6 +47,7 @@ void ReadView(const Json& j, ViewAdaptationOptions* o) {
   Read(v, "view", "offset_step_m", 1e-3, 100.0, &o->offset_step_m);
   Read(v, "view", "offset_clearance_m", 0.0, 10.0, &o->offset_clearance_m);
   Read(v, "view", "min_open_cells", 0, 1e9, &o->min_open_cells);
+  Read(v, "view", "look_speed_m_s", 1e-3, 100.0, &o->look_speed_m_s);
 }
 
 // `adapt` and the effective `view_adaptation` that SimOptionsToJson records.

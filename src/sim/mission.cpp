@@ -74,6 +74,7 @@ class Flight {
         map_(MakeSceneMap(truth, MapOptions(o))),
         obstacles_(MakeSceneMap(truth, MapOptions(o))),
         hits_(MakeSceneMap(truth, MapOptions(o))),
+        unexplained_(MakeSceneMap(truth, MapOptions(o))),
         field_(truth, obstacles_, o.field),
         mpc_(MpcOpts(o)),
         rng_(o.noise_seed),
@@ -217,6 +218,8 @@ class Flight {
           replanned = true;
           ++result_.replans;
         }
+        follow.set_speed_cap(adapter_ && !view_settled_ ? o_.view.look_speed_m_s
+                                                        : std::numeric_limits<double>::infinity());
         const std::vector<MpcState> ref =
             follow.Reference(mpc_.options().horizon, mpc_.options().dt);
         const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
@@ -242,7 +245,7 @@ class Flight {
         view_settled_ = true;
       } else if (adapter_ && step_ % view_every_ == 0) {
         const ViewDecision d =
-            adapter_->Update(obstacles_, map_, CameraPose{p_, yaw_, 0.0}, vps, i);
+            adapter_->Update(obstacles_, map_, unexplained_, CameraPose{p_, yaw_, 0.0}, vps, i);
         yaw_goal_ = d.yaw;
         view_settled_ = !d.adapted;
       } else if (!adapter_) {
@@ -381,7 +384,10 @@ class Flight {
       const int r = known ? 0 : 1;
       for (int dz = -r; dz <= 0; ++dz) {
         for (int dy = -r; dy <= r; ++dy) {
-          for (int dx = -r; dx <= r; ++dx) obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
+          for (int dx = -r; dx <= r; ++dx) {
+            obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
+            if (!known) unexplained_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
+          }
         }
       }
     }
@@ -396,10 +402,11 @@ class Flight {
   DepthCameraModel depth_;
   int depth_every_ = 0;  // 0: no depth camera
   DepthCameraModel down_;
-  int down_every_ = 0;  // 0: no down sensor
-  VoxelMap map_;        // log-odds map of the range sensors (SPEC section 6)
-  VoxelMap obstacles_;  // reference walls and every sensor return so far: what the planners avoid
-  VoxelMap hits_;       // sensor returns only (no reference walls): what the sensors revealed
+  int down_every_ = 0;    // 0: no down sensor
+  VoxelMap map_;          // log-odds map of the range sensors (SPEC section 6)
+  VoxelMap obstacles_;    // reference walls and every sensor return so far: what the planners avoid
+  VoxelMap hits_;         // sensor returns only (no reference walls): what the sensors revealed
+  VoxelMap unexplained_;  // the dilated returns the reference map does not explain
   VoxelMapField field_;
   MpcController mpc_;
   std::mt19937_64 rng_;                 // LiDAR range noise

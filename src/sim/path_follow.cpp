@@ -82,7 +82,7 @@ std::vector<MpcState> PathFollower::Reference(int horizon, double dt) const {
   std::vector<MpcState> ref(static_cast<size_t>(horizon) + 1);
   double s = s_;
   for (int k = 0; k <= horizon; ++k) {
-    const double v = s >= length() ? 0.0 : SpeedAt(s);
+    const double v = s >= length() ? 0.0 : std::min(cap_, SpeedAt(s));
     ref[k].p = PointAt(s);
     const Vec3 ahead = PointAt(std::min(length(), s + 0.05)) - ref[k].p;
     ref[k].v = ahead.norm() > 1e-9 ? Vec3(ahead.normalized() * v) : Vec3::Zero();

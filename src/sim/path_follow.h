@@ -2,6 +2,7 @@
 // reference states ahead, slowing for sharp corners and coming to rest at its end.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "local/mpc.h"
@@ -35,6 +36,10 @@ class PathFollower {
   /// Reference states k = 0..horizon, dt apart, starting at the projection.
   std::vector<MpcState> Reference(int horizon, double dt) const;
 
+  /// Caps the reference speed (on top of v_ref and the corners) until changed; infinity
+  /// lifts the cap [m/s].
+  void set_speed_cap(double v) { cap_ = v; }
+
   /// Points of the polyline after the projection (the end included).
   std::vector<Vec3> PointsAhead() const;
 
@@ -47,6 +52,7 @@ class PathFollower {
   std::vector<double> vertex_speed_;  // reference speed allowed at each vertex [m/s]
   FollowOptions opts_;
   double s_ = 0.0;
+  double cap_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace asip

@@ -35,7 +35,8 @@ nlohmann::json ViewAdaptationOptionsToJson(const ViewAdaptationOptions& o) {
           {"max_offset_m", o.max_offset_m},
           {"offset_step_m", o.offset_step_m},
           {"offset_clearance_m", o.offset_clearance_m},
-          {"min_open_cells", o.min_open_cells}};
+          {"min_open_cells", o.min_open_cells},
+          {"look_speed_m_s", o.look_speed_m_s}};
 }
 
 namespace {
@@ -53,22 +54,23 @@ ViewAdapter::ViewAdapter(const Scene& scene, const CameraModel& camera, double c
       options_(options),
       planner_(surface_, reference_, camera, options.planner) {
   if (!(options.max_dwell_s >= 0) || !(options.max_offset_m >= 0) || !(options.offset_step_m > 0) ||
-      !(options.offset_clearance_m >= 0)) {
+      !(options.offset_clearance_m >= 0) || !(options.look_speed_m_s > 0)) {
     throw std::invalid_argument(
-        "view adaptation: dwell, offset and clearance must not be negative, the step positive");
+        "view adaptation: dwell, offset and clearance must not be negative, the step and the "
+        "look speed positive");
   }
 }
 
 ViewDecision ViewAdapter::Update(const VoxelMap& map, const VoxelMap& observed,
-                                 const CameraPose& pose, const std::vector<Viewpoint>& viewpoints,
-                                 size_t current) {
+                                 const VoxelMap& unexplained, const CameraPose& pose,
+                                 const std::vector<Viewpoint>& viewpoints, size_t current) {
   const auto t0 = std::chrono::steady_clock::now();
   planner_.MarkScanned(map, pose, &observed);
   const size_t end = std::min(viewpoints.size(),
                               current + static_cast<size_t>(options_.planner.lookahead_viewpoints));
   for (size_t i = current; i < end; ++i) {
     const Viewpoint& vp = viewpoints[i];
-    planner_.MarkBlocked(map, vp.id, CameraPose{vp.p, vp.yaw, 0.0});
+    planner_.MarkBlocked(unexplained, vp.id, CameraPose{vp.p, vp.yaw, 0.0});
   }
   const ViewDecision d = planner_.Decide(map, pose.p, viewpoints[current].yaw);
   ++decisions_;

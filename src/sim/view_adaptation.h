@@ -33,6 +33,9 @@ struct ViewAdaptationOptions {
   double offset_clearance_m = 0.25;  ///< a shifted position keeps uav radius + this [m]
   int min_open_cells = 6;  ///< shift only while this many of the viewpoint's occluded sampled
                            ///< cells remain unscanned [-]
+  /// While the view is adapted, the UAV flies its path no faster than this, so that the camera
+  /// has time to turn to the occluded cells and look at them from where they are visible [m/s].
+  double look_speed_m_s = 0.3;
 };
 
 nlohmann::json ViewAdaptationOptionsToJson(const ViewAdaptationOptions& o);
@@ -47,9 +50,13 @@ class ViewAdapter {
   /// camera sees from `pose` as scanned, checks that viewpoint and the next lookahead - 1 for
   /// blocking in `map`, and returns the yaw to command (the nominal one when nothing is gained).
   /// `map` holds what the planners avoid (occupied voxels); `observed` the sensors' log-odds
-  /// map, whose free rays tell what the camera could really see through.
-  ViewDecision Update(const VoxelMap& map, const VoxelMap& observed, const CameraPose& pose,
-                      const std::vector<Viewpoint>& viewpoints, size_t current);
+  /// map, whose free rays tell what the camera could really see through; `unexplained` only
+  /// the returns the reference map does not explain. Blocking is checked in `unexplained`: the
+  /// nominal views are already clear of the reference map, and its voxelized walls would
+  /// otherwise block rays that pass a wall's corner within a voxel.
+  ViewDecision Update(const VoxelMap& map, const VoxelMap& observed, const VoxelMap& unexplained,
+                      const CameraPose& pose, const std::vector<Viewpoint>& viewpoints,
+                      size_t current);
 
   /// A position within max_offset_m of viewpoint vp (sideways along its view, or back) from
   /// which the most of its still unscanned occluded cells are visible, keeping the clearance in

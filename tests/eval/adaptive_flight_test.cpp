@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "eval/run_metrics.h"
+#include "global/planner.h"
 #include "sim/mission.h"
 #include "sim/view_adaptation.h"
+#include "world/generator.h"
 
 namespace asip {
 namespace {
@@ -78,6 +80,36 @@ TEST(ViewAdaptation, AdaptiveSeesMoreOfTheOccludedRegion) {
   std::printf("occluded region seen: nominal %.3f, yaw %.3f, yaw+position %.3f (%d shifts)\n",
               nominal.m.occluded_region_coverage, yaw.m.occluded_region_coverage,
               shift.m.occluded_region_coverage, shift.r.position_shifts);
+}
+
+// With nothing hidden, the view is never adapted. In this generated scene the viewpoints near
+// a T wall's stem see cells whose rays pass the stem's end within a voxel: checked for blocking
+// in the live map with the reference walls voxelized, 150 cells were taken for occluded and
+// the yaw left the nominal one at 59 decisions. Blocking is now checked against the returns
+// the reference map does not explain.
+TEST(ViewAdaptation, NothingHiddenNothingAdapted) {
+  GeneratorOptions g;
+  g.config = 3;
+  g.seed = 939618;
+  Scene scene = GenerateScene(g);
+  const Plan plan = PlanScene(scene, "asip", GlobalPlanOptions{});
+  ASSERT_GE(plan.viewpoints.size(), 20u);
+  size_t k = plan.viewpoints.size() / 2;  // the viewpoint of that case if the plan still has it
+  for (size_t i = 0; i < plan.viewpoints.size(); ++i) {
+    if (plan.viewpoints[i].id == 170) k = i;
+  }
+  Plan window;
+  window.method = plan.method;
+  for (size_t i = std::max<size_t>(k, 3) - 3; i <= std::min(k + 3, plan.viewpoints.size() - 1); ++i)
+    window.viewpoints.push_back(plan.viewpoints[i]);
+  scene.start = window.viewpoints.front().p;
+  scene.has_start = true;
+  SimOptions o;
+  o.view_adaptation = ViewAdaptation::kYaw;
+  const SimResult r = RunMission(scene, window, o);
+  EXPECT_EQ(r.run.visits.size(), window.viewpoints.size());
+  EXPECT_GT(r.view_decisions, 50);
+  EXPECT_EQ(r.view_adapted, 0);
 }
 
 TEST(ViewAdaptation, ParsesItsModes) {

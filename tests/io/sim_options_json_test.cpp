@@ -52,7 +52,7 @@ SimOptions Modified() {
   p.ray_end_margin_m = 0.1, p.lookahead_viewpoints = 2, p.blocked_fraction = 0.05;
   p.scanned_needs_observed = false;
   o.view.max_dwell_s = 3, o.view.max_offset_m = 0.8, o.view.offset_step_m = 0.4;
-  o.view.offset_clearance_m = 0.3, o.view.min_open_cells = 4;
+  o.view.offset_clearance_m = 0.3, o.view.min_open_cells = 4, o.view.look_speed_m_s = 0.4;
   o.cell_size_m = 0.05, o.guide_margin_m = 0.2, o.static_planner = false;
   o.static_sample_s = 0.05;
   o.mpc.horizon = 15, o.mpc.safety_margin = 0.15, o.mpc.obstacle_radius = 2;

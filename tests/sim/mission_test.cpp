@@ -61,6 +61,17 @@ TEST(PathFollower, ProjectsMonotonicallyAndComesToRest) {
   EXPECT_NEAR(f.Reference(5, 0.1).back().v.norm(), 0.0, 1e-12);
 }
 
+TEST(PathFollower, SpeedCapSlowsTheReferenceUntilLifted) {
+  PathFollower f({Vec3(0, 0, 1), Vec3(10, 0, 1)});
+  f.set_speed_cap(0.3);
+  auto ref = f.Reference(20, 0.1);
+  for (const MpcState& s : ref) EXPECT_NEAR(s.v.norm(), 0.3, 1e-9);
+  EXPECT_NEAR(ref.back().p.x(), 20 * 0.1 * 0.3, 1e-9);  // 2 s at the cap
+  f.set_speed_cap(std::numeric_limits<double>::infinity());
+  ref = f.Reference(20, 0.1);
+  EXPECT_NEAR(ref.front().v.norm(), 0.9, 1e-9);  // v_ref again
+}
+
 TEST(Mission, HiddenBoxOnThePathIsAvoidedAndViewpointsReached) {
   Scene s = Room(12, 6);
   s.obstacles.push_back({Vec3(5.0, 2.4, 0.0), Vec3(6.0, 3.6, 2.0)});
