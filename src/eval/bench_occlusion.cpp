@@ -99,6 +99,20 @@ OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& set
     if (run_map.seen[i]) got += ref.surface.CellArea(i);
   }
   f.window_coverage = want > 0 ? got / want : 0.0;
+  // What any yaw could have seen of the occluded region from the positions flown.
+  std::vector<CameraPose> turned;
+  for (const CameraPose& c : SampleTrajectory(r.run.trajectory, eo.camera_rate_hz)) {
+    for (int k = 0; k < 8; ++k) turned.push_back({c.p, c.yaw + k * kPi / 4, c.pitch});
+  }
+  const CoverageMap tru = ComputeCoverage(setup.truth, PlanPoses(setup.window), true, eo);
+  const CoverageMap any = ComputeCoverage(setup.truth, turned, true, eo);
+  double occluded = 0.0, reachable = 0.0;
+  for (size_t i = 0; i < ref.seen.size(); ++i) {
+    if (!ref.seen[i] || tru.seen[i]) continue;
+    occluded += ref.surface.CellArea(i);
+    if (any.seen[i]) reachable += ref.surface.CellArea(i);
+  }
+  f.any_yaw_bound = occluded > 0 ? reachable / occluded : 0.0;
   return f;
 }
 

@@ -42,6 +42,10 @@ struct OcclusionFlight {
   double length_m = 0.0, duration_s = 0.0, min_clearance_m = 0.0;
   int collisions = 0, unreachable = 0, position_shifts = 0;
   double mean_decision_ms = 0.0;  ///< per view-angle decision [ms]
+  /// The fraction of the occluded region that some yaw could have seen from this flight's own
+  /// positions (each camera sample turned to 8 yaws 45 deg apart, which with a wider HFOV leave
+  /// no bearing out): what turning alone could reach along the path flown [-].
+  double any_yaw_bound = 0.0;
 };
 
 struct OcclusionScenario {

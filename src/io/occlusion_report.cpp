@@ -35,9 +35,9 @@ void PrintOcclusionBenchTable(const OcclusionBenchReport& r, std::ostream& out) 
       "{} on a viewpoint)\n",
       r.scenarios.size(), r.attempts, r.excluded, r.excluded_overlap, r.excluded_nothing,
       r.excluded_viewpoint);
-  out << fmt::format("{:<18} {:>16} {:>16} {:>16} {:>16} {:>16} {:>10} {:>9} {:>11}\n", "setting",
-                     "occluded cov %", "window cov %", "coverage %", "length m", "duration s",
-                     "collisions", "min clr m", "decision ms");
+  out << fmt::format("{:<18} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>10} {:>9} {:>11}\n",
+                     "setting", "occluded cov %", "any-yaw bound %", "window cov %", "coverage %",
+                     "length m", "duration s", "collisions", "min clr m", "decision ms");
   const auto modes = OcclusionModes();
   for (size_t m = 0; m < modes.size(); ++m) {
     auto cell = [&](auto f, double scale) {
@@ -52,8 +52,10 @@ void PrintOcclusionBenchTable(const OcclusionBenchReport& r, std::ostream& out) 
       clr = std::min(clr, s.flights[m].min_clearance_m);
     }
     out << fmt::format(
-        "{:<18} {:>16} {:>16} {:>16} {:>16} {:>16} {:>10} {:>9.3f} {:>11.2f}\n", ToString(modes[m]),
+        "{:<18} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>10} {:>9.3f} {:>11.2f}\n",
+        ToString(modes[m]),
         cell([](const OcclusionFlight& f) { return f.occluded_region_coverage; }, 100),
+        cell([](const OcclusionFlight& f) { return f.any_yaw_bound; }, 100),
         cell([](const OcclusionFlight& f) { return f.window_coverage; }, 100),
         cell([](const OcclusionFlight& f) { return f.coverage; }, 100),
         cell([](const OcclusionFlight& f) { return f.length_m; }, 1),
@@ -99,6 +101,7 @@ nlohmann::ordered_json OcclusionBenchToJson(const OcclusionBenchReport& r,
     k["mean"] = occ.first;
     k["std"] = occ.second;
     k["mode"] = ToString(modes[m]);
+    k["any_yaw_bound"] = put([](const OcclusionFlight& f) { return f.any_yaw_bound; });
     k["window_coverage"] = put([](const OcclusionFlight& f) { return f.window_coverage; });
     k["coverage"] = put([](const OcclusionFlight& f) { return f.coverage; });
     k["length_m"] = put([](const OcclusionFlight& f) { return f.length_m; });
@@ -125,6 +128,7 @@ nlohmann::ordered_json OcclusionBenchToJson(const OcclusionBenchReport& r,
     for (size_t m = 0; m < s.flights.size(); ++m) {
       const OcclusionFlight& f = s.flights[m];
       row[ModeKey(m)] = {{"occluded_region_coverage", f.occluded_region_coverage},
+                         {"any_yaw_bound", f.any_yaw_bound},
                          {"window_coverage", f.window_coverage},
                          {"coverage", f.coverage},
                          {"length_m", f.length_m},
