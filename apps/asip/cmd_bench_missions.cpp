@@ -2,6 +2,7 @@
 // obstacles, a table on stdout, the SPEC section 7 JSON, progress on stderr.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -115,13 +116,16 @@ void AddBenchOcclusion(CLI::App& bench) {
                   "adaptation is set per flight)");
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_option("--figure", a->figure,
-                  "Folder for occlusion_{nominal,adaptive}.{svg,png} of the first scenario");
+                  "Folder (made if missing) for occlusion_{nominal,adaptive}.{svg,png} of the "
+                  "first scenario");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     OcclusionBenchOptions o = a->o;
     o.configs = ParseConfigList(a->configs);
     o.plan = LoadPlanOptions(a->config);
     o.sim = LoadSimOptions(a->sim_config);
+    // The figures' folder is made before the flights, so that a bad path fails at once.
+    if (!a->figure.empty()) std::filesystem::create_directories(a->figure);
     ProgressBar bar("bench occlusion", static_cast<size_t>(o.scenarios), a->quiet);
     const OcclusionBenchReport report =
         RunOcclusionBench(o, [&bar](int done, int, const OcclusionScenario& s) {
