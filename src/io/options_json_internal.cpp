@@ -81,8 +81,10 @@ uint64_t ReadUint64(const Json& v, const std::string& path, double lo, double hi
   uint64_t u = 0;
   if (v.is_number_unsigned()) {
     u = v.get<uint64_t>();
-  } else if (v.is_number_integer()) {
-    Outside(path, std::to_string(v.get<int64_t>()), lo, hi);  // a negative integer
+  } else if (v.is_number_integer()) {    // signed: parsed text is unsigned when not negative,
+    const int64_t n = v.get<int64_t>();  // but JSON built in code need not be
+    if (n < 0) Outside(path, std::to_string(n), lo, hi);
+    u = static_cast<uint64_t>(n);
   } else {
     const double x = WholeDouble(v, path);
     if (x < 0) Outside(path, fmt::format("{}", x), lo, hi);
