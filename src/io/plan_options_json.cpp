@@ -3,6 +3,10 @@
 
 #include <fmt/format.h>
 
+#include "global/asip_planner.h"
+#include "global/fc_style.h"
+#include "global/hcpp_style.h"
+#include "global/planning_context.h"
 #include "io/json_util.h"
 #include "io/options_json_internal.h"
 
@@ -43,12 +47,27 @@ void ReadBaseline(const Json& a, const std::string& p, Options* s) {
   Read(tour, tp, "seed", 0, 1e15, &s->tour.seed);
 }
 
+// Every key a plan records in its settings, for any method: what a config may hold.
+// (`asip.clustering` and `flat.clustering` are recorded but set by the method.)
+const Json& KnownKeys() {
+  static const Json known = [] {
+    const GlobalPlanOptions o;
+    Json k = CommonOptionsToJson(o.common);
+    k["asip"] = AsipOptionsToJson(o.asip);
+    k["flat"] = AsipOptionsToJson(o.asip);
+    k["fc-style"] = FcStyleOptionsToJson(o.fc);
+    k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
+    return k;
+  }();
+  return known;
+}
+
 }  // namespace
 
-GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file,
-                                      GlobalPlanOptions o) {
+GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, GlobalPlanOptions o) {
   try {
     RequireObject(j, "(top level)");
+    io_internal::RejectUnknownKeys(j, "", KnownKeys());
     if (j.contains("camera")) {
       try {
         o.common.camera = CameraFromJson(nlohmann::json(j.at("camera")), o.common.camera);
@@ -61,13 +80,19 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file,
     Read(uav, "uav", "radius_m", 0.01, 5.0, &o.common.travel.uav_radius_m);
     Read(uav, "uav", "margin_m", 0.0, 5.0, &o.common.travel.margin_m);
     o.asip.viewpoints.uav_radius_m = o.common.travel.uav_radius_m;
+    const Json& travel = Section(j, "", "travel");
+    Read(travel, "travel", "grid_m", 0.02, 10.0, &o.common.travel.grid_m);
+    Read(travel, "travel", "merge_nodes_m", 0.0, 10.0, &o.common.travel.merge_nodes_m);
     for (const char* method : {"asip", "flat"}) {
       const Json& a = Section(j, "", method);
       const std::string p = method;
       AsipOptions& s = o.asip;
       const Json& seg = Section(a, p, "segmentation");
       Read(seg, p + ".segmentation", "smoothness_deg", 0.1, 180.0, &s.segmentation.smoothness_deg);
-      Read(seg, p + ".segmentation", "curvature_max_per_m", 0.0, 1e6, &s.segmentation.curvature_max_per_m);
+      Read(seg, p + ".segmentation", "curvature_max_per_m", 0.0, 1e6,
+           &s.segmentation.curvature_max_per_m);
+      Read(seg, p + ".segmentation", "neighbour_factor", 1.0, 10.0,
+           &s.segmentation.neighbour_factor);
       const Json& vp = Section(a, p, "viewpoints");
       const std::string vpp = p + ".viewpoints";
       Read(vp, vpp, "standoff_m", 0.1, 100.0, &s.viewpoints.standoff_m);

@@ -358,6 +358,9 @@ std::vector<BadInput> Catalogue() {
   flag("FlagPlanConfigOutOfRange", plan_room + " --config {in}/cfg.json",
        "{in}/cfg.json: uav.radius_m: -1 is outside [0.01, 5]",
        {{"s.json", kRoom}, {"cfg.json", R"({"uav": {"radius_m": -1}})"}});
+  flag("FlagPlanConfigUnknownKey", plan_room + " --config {in}/cfg.json",
+       "{in}/cfg.json: uav.radius: unknown key (did you mean 'radius_m'?)",
+       {{"s.json", kRoom}, {"cfg.json", R"({"uav": {"radius": 0.4}})"}});
   const std::string simulate_room = "simulate {in}/s.json --out {out}/run.json --sim-config ";
   flag("FlagSimConfigMissing", simulate_room + "{in}/none.json", "{in}/none.json: no such file",
        {{"s.json", kRoom}});
