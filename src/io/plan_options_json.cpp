@@ -47,27 +47,23 @@ void ReadBaseline(const Json& a, const std::string& p, Options* s) {
   Read(tour, tp, "seed", 0, 1e15, &s->tour.seed);
 }
 
-// Every key a plan records in its settings, for any method: what a config may hold.
-// (`asip.clustering` and `flat.clustering` are recorded but set by the method.)
-const Json& KnownKeys() {
-  static const Json known = [] {
-    const GlobalPlanOptions o;
-    Json k = CommonOptionsToJson(o.common);
-    k["asip"] = AsipOptionsToJson(o.asip);
-    k["flat"] = AsipOptionsToJson(o.asip);
-    k["fc-style"] = FcStyleOptionsToJson(o.fc);
-    k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
-    return k;
-  }();
-  return known;
-}
-
 }  // namespace
+
+Json PlanOptionsToJson(const GlobalPlanOptions& o) {
+  Json k = CommonOptionsToJson(o.common);
+  k["asip"] = AsipOptionsToJson(o.asip);
+  k["flat"] = AsipOptionsToJson(o.asip);
+  k["fc-style"] = FcStyleOptionsToJson(o.fc);
+  k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
+  return k;
+}
 
 GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, GlobalPlanOptions o) {
   try {
     RequireObject(j, "(top level)");
-    io_internal::RejectUnknownKeys(j, "", KnownKeys());
+    // Every key a plan records, for any method (`clustering` is recorded but set by the method).
+    static const Json kKnown = PlanOptionsToJson(GlobalPlanOptions{});
+    io_internal::RejectUnknownKeys(j, "", kKnown);
     if (j.contains("camera")) {
       try {
         o.common.camera = CameraFromJson(nlohmann::json(j.at("camera")), o.common.camera);

@@ -7,26 +7,13 @@
 
 #include <functional>
 
-#include "global/asip_planner.h"
-#include "global/fc_style.h"
-#include "global/hcpp_style.h"
-#include "global/planning_context.h"
+#include "global/planner.h"
 #include "io/json_util.h"
 
 namespace asip {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// What the options record, in the shape of a config holding every method's section.
-Json Recorded(const GlobalPlanOptions& o) {
-  Json k = CommonOptionsToJson(o.common);
-  k["asip"] = AsipOptionsToJson(o.asip);
-  k["flat"] = AsipOptionsToJson(o.asip);
-  k["fc-style"] = FcStyleOptionsToJson(o.fc);
-  k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
-  return k;
-}
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -49,18 +36,27 @@ void ForEachLeaf(const Json& j, const Json::json_pointer& at,
 
 TEST(PlanOptionsJson, DefaultsAndAPlansSettingsLoadBackUnchanged) {
   const GlobalPlanOptions defaults;
-  EXPECT_EQ(Recorded(PlanOptionsFromJson(Json::object(), "p.json")), Recorded(defaults));
-  EXPECT_EQ(Recorded(PlanOptionsFromJson(Recorded(defaults), "p.json")), Recorded(defaults));
-  // A plan records the common sections and its own method's: that loads as it is.
-  Json settings = CommonOptionsToJson(defaults.common);
-  settings["fc-style"] = FcStyleOptionsToJson(defaults.fc);
-  EXPECT_EQ(Recorded(PlanOptionsFromJson(settings, "p.json")), Recorded(defaults));
+  EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(Json::object(), "p.json")),
+            PlanOptionsToJson(defaults));
+  EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(PlanOptionsToJson(defaults), "p.json")),
+            PlanOptionsToJson(defaults));
+  // A plan records the common sections and its own method's: they load as they are.
+  Scene room;
+  room.wall_height = 3.0;
+  room.boundary = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  for (const std::string method : {"asip", "flat", "fc-style", "hcpp-style"}) {
+    const Plan plan = PlanScene(room, method, defaults);
+    ASSERT_TRUE(plan.settings.contains(method)) << plan.settings.dump();
+    EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(plan.settings, "p.json")),
+              PlanOptionsToJson(defaults))
+        << method;
+  }
 }
 
 // Each recorded leaf, changed within its range, comes back changed: no key is recorded and
 // then ignored by the reader (the method's own `clustering` switch excepted).
 TEST(PlanOptionsJson, EveryRecordedKeyIsRead) {
-  const Json base = Recorded(GlobalPlanOptions{});
+  const Json base = PlanOptionsToJson(GlobalPlanOptions{});
   int checked = 0;
   ForEachLeaf(base, Json::json_pointer(), [&](const Json::json_pointer& at) {
     if (at.back() == "clustering") return;  // set by the method name, not by a config
@@ -83,7 +79,7 @@ TEST(PlanOptionsJson, EveryRecordedKeyIsRead) {
       config[at] = changed;
       Json back;
       try {
-        back = Recorded(PlanOptionsFromJson(config, "p.json"));
+        back = PlanOptionsToJson(PlanOptionsFromJson(config, "p.json"));
       } catch (const InputError& e) {
         if (scale < 1) continue;  // out of range: try the other change
         FAIL() << e.what();
