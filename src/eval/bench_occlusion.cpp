@@ -59,20 +59,28 @@ double DistanceToBox(const Vec3& p, const Box& b) {
   return d.norm();
 }
 
-// The area of the cells the window's nominal poses see in the reference map but not with the box.
-double OccludedArea(const Scene& truth, const Plan& window, const EvalOptions& eo) {
+// What the window's nominal poses see in the reference map and in the true world (with the box);
+// the occluded region is the cells seen in the first and not in the second.
+struct WindowViews {
+  CoverageMap ref, tru;
+  bool Occluded(size_t cell) const { return ref.seen[cell] && !tru.seen[cell]; }
+};
+
+WindowViews ViewsOf(const Scene& truth, const Plan& window, const EvalOptions& eo) {
   const std::vector<CameraPose> poses = PlanPoses(window);
-  const CoverageMap ref = ComputeCoverage(truth, poses, false, eo);
-  const CoverageMap tru = ComputeCoverage(truth, poses, true, eo);
+  return {ComputeCoverage(truth, poses, false, eo), ComputeCoverage(truth, poses, true, eo)};
+}
+
+double OccludedArea(const WindowViews& v) {
   double area = 0.0;
-  for (size_t i = 0; i < ref.seen.size(); ++i) {
-    if (ref.seen[i] && !tru.seen[i]) area += ref.surface.CellArea(i);
+  for (size_t i = 0; i < v.ref.seen.size(); ++i) {
+    if (v.Occluded(i)) area += v.ref.surface.CellArea(i);
   }
   return area;
 }
 
 OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& setup,
-                       ViewAdaptation mode, const EvalOptions& eo) {
+                       const WindowViews& views, ViewAdaptation mode, const EvalOptions& eo) {
   SimOptions so = o.sim;
   so.adapt = mode != ViewAdaptation::kNominal;
   so.view_adaptation = mode == ViewAdaptation::kNominal ? ViewAdaptation::kYaw : mode;
@@ -91,7 +99,7 @@ OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& set
   // Coverage of what the window was meant to see.
   CoverageMap run_map;
   EvaluateRun(setup.truth, r.run, eo, &run_map);
-  const CoverageMap ref = ComputeCoverage(setup.truth, PlanPoses(setup.window), false, eo);
+  const CoverageMap& ref = views.ref;
   double want = 0.0, got = 0.0;
   for (size_t i = 0; i < ref.seen.size(); ++i) {
     if (!ref.seen[i]) continue;
@@ -104,11 +112,10 @@ OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& set
   for (const CameraPose& c : SampleTrajectory(r.run.trajectory, eo.camera_rate_hz)) {
     for (int k = 0; k < 8; ++k) turned.push_back({c.p, c.yaw + k * kPi / 4, c.pitch});
   }
-  const CoverageMap tru = ComputeCoverage(setup.truth, PlanPoses(setup.window), true, eo);
   const CoverageMap any = ComputeCoverage(setup.truth, turned, true, eo);
   double occluded = 0.0, reachable = 0.0;
   for (size_t i = 0; i < ref.seen.size(); ++i) {
-    if (!ref.seen[i] || tru.seen[i]) continue;
+    if (!views.Occluded(i)) continue;
     occluded += ref.surface.CellArea(i);
     if (any.seen[i]) reachable += ref.surface.CellArea(i);
   }
@@ -215,7 +222,7 @@ OcclusionBenchReport RunOcclusionBench(const OcclusionBenchOptions& o,
     }
     Scene truth = scene;
     truth.obstacles = {box};
-    const double area = OccludedArea(truth, window, eo);
+    const double area = OccludedArea(ViewsOf(truth, window, eo));
     if (area < o.min_occluded_area_m2) {
       ++report.excluded;
       ++report.excluded_nothing;
@@ -240,8 +247,9 @@ OcclusionBenchReport RunOcclusionBench(const OcclusionBenchOptions& o,
       OcclusionScenario& s = report.scenarios[static_cast<size_t>(i)];
       try {
         const OcclusionSetup setup = BuildOcclusionSetup(o, s);
+        const WindowViews views = ViewsOf(setup.truth, setup.window, eo);
         for (ViewAdaptation mode : OcclusionModes())
-          s.flights.push_back(FlyOne(o, setup, mode, eo));
+          s.flights.push_back(FlyOne(o, setup, views, mode, eo));
       } catch (const std::exception& e) {
         s.crashed = true;
         s.error = e.what();
