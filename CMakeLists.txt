@@ -16,6 +16,13 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Warnings of our own targets; ASIP_WERROR (on in CI) makes them errors.
+option(ASIP_WERROR "Treat compiler warnings as errors" OFF)
+set(ASIP_WARNINGS -Wall -Wextra -Wpedantic)
+if(ASIP_WERROR)
+  list(APPEND ASIP_WARNINGS -Werror)
+endif()
+
 option(ASIP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(ASIP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -35,36 +42,53 @@ pkg_check_modules(OCTOMAP REQUIRED IMPORTED_TARGET octomap)      # .bt / .ot map
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
 # LBFGS++ (liblbfgspp-dev) is header-only: <LBFGS.h> on the default include path.
 
-# One static library per layer, each linking only the layers below it:
-# geometry < world < sensing < global, local < sim < eval < io < apps.
+# One static library per folder of src/, each linking only the layers below it. The order
+# below is the layer order: a file may include headers of its own folder and of folders
+# earlier in this list, never of a later one (scripts/check-layers checks it in CI).
+#   common    errors, whole-file reading, atomic writing
+#   geometry  polygons, raycasting, spatial indexes
+#   world     scenes, plans, runs, free-space grids, the scene generator
+#   formats   file formats: scene / plan / run JSON, DXF, ROS maps, CSV and QGroundControl export
+#   sensing   LiDAR, depth camera, voxel maps, visibility
+#   global    the global planners (ASIP, flat, fc-style, hcpp-style) and the TSP solver
+#   local     B-spline static planner, MPC, view-angle planner
+#   sim       the closed-loop simulator
+#   eval      the evaluator: coverage, run metrics, their JSON and text
+#   config    plan and simulator option files
+#   render    figures (SVG, PNG), the 3D viewer page, the coverage mesh (PLY)
+#   harness   benchmarks: bench global / missions / occlusion / soak / tsp and their reports
+#   apps      the command-line program (apps/asip)
+set(ASIP_LAYERS common geometry world formats sensing global local sim eval config render harness)
+
 function(asip_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
-  if(srcs)
-    add_library(asip_${name} STATIC ${srcs})
-    target_include_directories(asip_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-    target_compile_options(asip_${name} PRIVATE -Wall -Wextra -Wpedantic)
-    target_link_libraries(asip_${name} PUBLIC ${ARGN})
-  else()  # a layer with no sources yet: only passes its dependencies on
-    add_library(asip_${name} INTERFACE)
-    target_include_directories(asip_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-    target_link_libraries(asip_${name} INTERFACE ${ARGN})
-  endif()
+  add_library(asip_${name} STATIC ${srcs})
+  target_include_directories(asip_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(asip_${name} PRIVATE ${ASIP_WARNINGS})
+  target_link_libraries(asip_${name} PUBLIC ${ARGN})
 endfunction()
 
+asip_layer(common fmt::fmt)
 asip_layer(geometry Eigen3::Eigen fmt::fmt)
 asip_layer(world asip_geometry nlohmann_json::nlohmann_json)
+asip_layer(formats asip_world asip_common ${OpenCV_LIBS} yaml-cpp PkgConfig::GEOGRAPHICLIB
+           PkgConfig::DXFLIB)
 asip_layer(sensing asip_world PkgConfig::OCTOMAP)
 asip_layer(global asip_sensing)
 asip_layer(local asip_sensing)
-asip_layer(sim asip_global asip_local)
-asip_layer(eval asip_sim)
-asip_layer(io asip_eval ${OpenCV_LIBS} yaml-cpp PkgConfig::GEOGRAPHICLIB PkgConfig::DXFLIB
-           PkgConfig::CAIRO)
+asip_layer(sim asip_local)
+asip_layer(eval asip_sim asip_formats)
+asip_layer(config asip_global asip_sim asip_formats)
+asip_layer(render asip_eval asip_formats PkgConfig::CAIRO)
+asip_layer(harness asip_eval asip_global asip_render asip_config)
 
-file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
-add_executable(asip ${app_srcs})
-target_compile_options(asip PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(asip PRIVATE asip_io CLI11::CLI11)
+option(ASIP_BUILD_APP "Build the asip program (the CLI tests need it)" ON)
+if(ASIP_BUILD_APP)
+  file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
+  add_executable(asip ${app_srcs})
+  target_compile_options(asip PRIVATE ${ASIP_WARNINGS})
+  target_link_libraries(asip PRIVATE asip_harness CLI11::CLI11)
+endif()
 
 option(ASIP_BUILD_TESTS "Build the test suite" ON)
 if(ASIP_BUILD_TESTS)
@@ -72,7 +96,8 @@ if(ASIP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-add_subdirectory(viewer)  # the 3D viewer's assets, linked into asip_io, and its browser test
+option(ASIP_BUILD_VIEWER "Embed the 3D viewer (three.js from viewer/node_modules)" ON)
+add_subdirectory(viewer)  # the 3D viewer's assets, linked into asip_render, and its browser test
 
 option(ASIP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(ASIP_BUILD_BENCH)

@@ -1,4 +1,7 @@
 # Thin wrapper over CMake. `make demo` and `make test` are the two commands of the README.
+# ccache (installed by scripts/install-deps) shares its cache between clones: paths below the
+# repository are hashed relative to it.
+export CCACHE_BASEDIR ?= $(CURDIR)
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
@@ -23,7 +26,9 @@ build: configure
 test: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-demo: build
+# The demo needs the program only; `make test` and `make bench` build the rest.
+demo: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target asip
 	@$(BUILD_DIR)/bin/asip demo --out out/demo
 
 bench: build

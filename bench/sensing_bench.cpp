@@ -1,4 +1,4 @@
-// Sensing kernels (issue 7 targets): one 14,400-beam LiDAR scan of 10 m range inserted into
+// Sensing kernels: one 14,400-beam LiDAR scan of 10 m range inserted into
 // the live map (at most 10 ms), one depth image inserted, one local EDT update; also the
 // ray casting of the simulated sensors and, for comparison, OctoMap's own insertion.
 #include <benchmark/benchmark.h>

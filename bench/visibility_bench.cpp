@@ -1,4 +1,4 @@
-// Visibility kernel: evaluating 1,000 viewpoints on a config-5 scene (issue 2 target: under
+// Visibility kernel: evaluating 1,000 viewpoints on a config-5 scene (target: under
 // 1 s on one core), and a single viewpoint, in the reference map and the true world.
 #include <benchmark/benchmark.h>
 
@@ -14,8 +14,7 @@ namespace asip {
 namespace {
 
 // Poses 1.0-2.0 m in front of random target cells, facing them: what a planner evaluates.
-std::vector<CameraPose> PosesFacingWalls(const Scene& scene, const TargetSurface& surface,
-                                         int n) {
+std::vector<CameraPose> PosesFacingWalls(const Scene& scene, const TargetSurface& surface, int n) {
   std::mt19937_64 rng(42);
   const Solids solids(scene);
   std::vector<CameraPose> poses;
@@ -25,8 +24,8 @@ std::vector<CameraPose> PosesFacingWalls(const Scene& scene, const TargetSurface
     const double standoff = 1.0 + (rng() % 1000) / 1000.0;
     const Vec2 p = c.xy + standoff * normal;
     if (solids.InsideSolid(p) || solids.Clearance(p) < 0.4) continue;
-    poses.push_back({Vec3(p.x(), p.y(), 0.5 + (rng() % 2000) / 1000.0),
-                     std::atan2(-normal.y(), -normal.x())});
+    poses.push_back(
+        {Vec3(p.x(), p.y(), 0.5 + (rng() % 2000) / 1000.0), std::atan2(-normal.y(), -normal.x())});
   }
   return poses;
 }
@@ -51,7 +50,11 @@ void BM_Evaluate1000Viewpoints(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(surface.cell_count());
   state.counters["coverage"] = surface.FlaggedArea(seen) / surface.TotalArea();
 }
-BENCHMARK(BM_Evaluate1000Viewpoints)->Arg(0)->Arg(1)->ArgName("obstacles")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate1000Viewpoints)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("obstacles")
+    ->Unit(benchmark::kMillisecond);
 
 // The whole evaluator as `asip evaluate` runs it: target cells, occluders and 1,000 poses.
 void BM_ComputeCoverageEndToEnd(benchmark::State& state) {

@@ -1,7 +1,7 @@
 # libFuzzer targets for the parsers, a project of its own so the main build is untouched:
 #   CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz && cmake --build build-fuzz
 # (or `make fuzz FUZZ_SECONDS=N`, which builds and runs each target for N seconds).
-# Compiles the layers the parsers need (geometry, world and the parser files of io) with
+# Compiles the layers the parsers need (common, geometry, world, formats) with
 # -fsanitize=fuzzer,address,undefined.
 cmake_minimum_required(VERSION 3.25)
 project(asip_fuzz LANGUAGES CXX)
@@ -31,17 +31,17 @@ find_package(PkgConfig REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 
-# The parsers and what they stand on, instrumented for coverage and the sanitizers.
-file(GLOB layer_srcs CONFIGURE_DEPENDS ${ASIP_ROOT}/src/geometry/*.cpp ${ASIP_ROOT}/src/world/*.cpp)
-set(io_srcs json_util scene_json plan_json ros_map map_image raster_outline dxf_import dxf_chains)
-list(TRANSFORM io_srcs PREPEND ${ASIP_ROOT}/src/io/)
-list(TRANSFORM io_srcs APPEND .cpp)
-add_library(asip_parsers STATIC ${layer_srcs} ${io_srcs})
+# The parsers and what they stand on (the layers common, geometry, world and formats),
+# instrumented for coverage and the sanitizers.
+file(GLOB parser_srcs CONFIGURE_DEPENDS ${ASIP_ROOT}/src/common/*.cpp ${ASIP_ROOT}/src/geometry/*.cpp
+     ${ASIP_ROOT}/src/world/*.cpp ${ASIP_ROOT}/src/formats/*.cpp)
+add_library(asip_parsers STATIC ${parser_srcs})
 target_include_directories(asip_parsers PUBLIC ${ASIP_ROOT}/src)
 target_compile_options(asip_parsers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link)
 target_link_libraries(asip_parsers PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                      ${OpenCV_LIBS} yaml-cpp PkgConfig::DXFLIB)
+                      ${OpenCV_LIBS} yaml-cpp PkgConfig::DXFLIB PkgConfig::GEOGRAPHICLIB)
 
 foreach(target scene_json plan_json ros_map dxf)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/json_util.h"
+#include "formats/json_util.h"
 
 namespace asip::fuzz {
 

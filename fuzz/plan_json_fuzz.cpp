@@ -2,8 +2,8 @@
 // file that loads must also write and load back unchanged.
 #include <cstdlib>
 
+#include "formats/plan_json.h"
 #include "fuzz_util.h"
-#include "io/plan_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

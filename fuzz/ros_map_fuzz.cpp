@@ -3,8 +3,8 @@
 // content, not name) and imported.
 #include <cstring>
 
+#include "formats/ros_map.h"
 #include "fuzz_util.h"
-#include "io/ros_map.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view all(reinterpret_cast<const char*>(data), size);

@@ -2,8 +2,8 @@
 // that loads must also write and load back unchanged.
 #include <cstdlib>
 
+#include "formats/scene_json.h"
 #include "fuzz_util.h"
-#include "io/scene_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

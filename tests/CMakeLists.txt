@@ -1,4 +1,5 @@
-# One gtest executable per layer (tests/<layer>/*_test.cpp), discovered by ctest.
+# One gtest executable per layer (tests/<layer>/*_test.cpp, linking asip_<layer>), discovered
+# by ctest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -13,7 +14,22 @@ if(ASIP_SANITIZE)
   set(test_env ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 
-foreach(layer geometry world sensing global local sim eval io apps)
+# ASIP_TEST_SCOPE chooses the test programs built: `all` (every layer and the CLI) or `unit`
+# (the layers below the simulator and the option files: unit tests and parsers, no whole
+# flights, renders or CLI runs), which the sanitizer stage of .ci/run builds.
+set(ASIP_TEST_SCOPE all CACHE STRING "Tests built: all | unit")
+set_property(CACHE ASIP_TEST_SCOPE PROPERTY STRINGS all unit)
+if(ASIP_TEST_SCOPE STREQUAL "all")
+  set(test_layers ${ASIP_LAYERS} apps)
+elseif(ASIP_TEST_SCOPE STREQUAL "unit")
+  set(test_layers common geometry world formats sensing global local config)
+else()
+  message(FATAL_ERROR "ASIP_TEST_SCOPE is '${ASIP_TEST_SCOPE}'; it takes all or unit")
+endif()
+if("apps" IN_LIST test_layers AND NOT ASIP_BUILD_APP)
+  message(FATAL_ERROR "the CLI tests (ASIP_TEST_SCOPE=all) need the program: ASIP_BUILD_APP=ON")
+endif()
+foreach(layer ${test_layers})
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   if(NOT test_srcs)
     continue()
@@ -25,14 +41,16 @@ foreach(layer geometry world sensing global local sim eval io apps)
     set(asip_test_timeout 1800)
   endif()
   add_executable(${t} ${test_srcs})
-  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(${t} PRIVATE ${ASIP_WARNINGS})
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${t} PRIVATE
     ASIP_TEST_DATA_DIR="${ASIP_TEST_DATA_DIR}"
-    ASIP_SHARED_DATA_DIR="${ASIP_SHARED_DATA_DIR}"
-    ASIP_BIN="$<TARGET_FILE:asip>")
-  if(layer STREQUAL "apps")
-    target_link_libraries(${t} PRIVATE asip_io GTest::gtest_main)
+    ASIP_SHARED_DATA_DIR="${ASIP_SHARED_DATA_DIR}")
+  if(layer STREQUAL "apps")  # the CLI's own parts (progress) and the program they run
+    target_sources(${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/asip/progress.cpp)
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/asip)
+    target_compile_definitions(${t} PRIVATE ASIP_BIN="$<TARGET_FILE:asip>")
+    target_link_libraries(${t} PRIVATE asip_harness GTest::gtest_main)
     add_dependencies(${t} asip)
   else()
     target_link_libraries(${t} PRIVATE asip_${layer} GTest::gtest_main)

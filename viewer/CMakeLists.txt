@@ -1,6 +1,17 @@
 # The self-contained 3D viewer (asip render ... --out view.html): its template and script here,
 # three.js from npm (node_modules, installed by scripts/install-deps), compiled into the
-# asip_viewer_assets library that asip_io links; and the browser test (headless chromium).
+# asip_viewer_assets library that asip_render links; and the browser test (headless chromium).
+# With -DASIP_BUILD_VIEWER=OFF neither npm's packages nor node are needed, and the program
+# renders SVG and PNG only.
+if(NOT ASIP_BUILD_VIEWER)
+  # Without the viewer: the same functions, empty, with Embedded() false, so that
+  # `asip render ... .html` says the build has no viewer.
+  add_library(asip_viewer_assets STATIC ${CMAKE_CURRENT_SOURCE_DIR}/no_viewer_assets.cpp)
+  target_include_directories(asip_viewer_assets PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(asip_render PUBLIC asip_viewer_assets)
+  return()
+endif()
+
 set(three_dir ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/three)
 set(three_files
   ${three_dir}/package.json
@@ -25,9 +36,9 @@ add_custom_command(
   VERBATIM)
 add_library(asip_viewer_assets STATIC ${assets_cpp})
 target_include_directories(asip_viewer_assets PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(asip_io PUBLIC asip_viewer_assets)
+target_link_libraries(asip_render PUBLIC asip_viewer_assets)
 
-if(ASIP_BUILD_TESTS)
+if(ASIP_BUILD_TESTS AND ASIP_BUILD_APP AND ASIP_TEST_SCOPE STREQUAL "all")
   find_program(ASIP_NODE node)
   if(NOT ASIP_NODE)
     message(FATAL_ERROR "viewer: no 'node' found for the browser test. Run scripts/install-deps.")

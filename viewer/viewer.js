@@ -1,4 +1,4 @@
-// The asip 3D viewer: draws the page's data (the JSON of ViewerData in src/io/render_html.h)
+// The asip 3D viewer: draws the page's data (the JSON of ViewerData in src/render/render_html.h)
 // with three.js. World frame of the files: metres, z up, yaw from +x toward +y.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';

@@ -7,11 +7,11 @@
 
 #include "cli_parse.h"
 #include "commands.h"
-#include "io/bench_report.h"
-#include "io/json_util.h"
-#include "io/plan_options_json.h"
-#include "io/progress.h"
-#include "io/tsp_bench.h"
+#include "config/plan_options_json.h"
+#include "formats/json_util.h"
+#include "harness/bench_report.h"
+#include "harness/bench_tsp.h"
+#include "progress.h"
 
 namespace asip::cli {
 namespace {

@@ -8,14 +8,14 @@
 
 #include "cli_parse.h"
 #include "commands.h"
+#include "config/plan_options_json.h"
+#include "config/sim_options_json.h"
 #include "eval/run_metrics.h"
-#include "io/figure.h"
-#include "io/json_util.h"
-#include "io/mission_report.h"
-#include "io/occlusion_report.h"
-#include "io/plan_options_json.h"
-#include "io/progress.h"
-#include "io/sim_options_json.h"
+#include "formats/json_util.h"
+#include "harness/mission_report.h"
+#include "harness/occlusion_report.h"
+#include "progress.h"
+#include "render/figure.h"
 
 namespace asip::cli {
 

@@ -11,10 +11,11 @@
 #include "commands.h"
 #include "eval/evaluate.h"
 #include "eval/run_metrics.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
 #include "global/planner.h"
-#include "io/figure.h"
-#include "io/plan_json.h"
-#include "io/scene_json.h"
+#include "render/figure.h"
+#include "render/viewer_assets.h"
 #include "sim/mission.h"
 #include "world/generator.h"
 
@@ -59,8 +60,13 @@ void AddDemo(CLI::App& app) {
     const PlanOrRun flown = sim.run;
     const std::string run_fig = *out + "/run.svg";
     WriteFigure(run_fig, scene, &flown, eval, "asip demo: flown trajectory (true world)");
-    const std::string view = *out + "/view.html";
-    WriteFigure(view, scene, &flown, eval, "asip demo: flown trajectory (true world)");
+    // The 3D viewer, unless this build has none (-DASIP_BUILD_VIEWER=OFF).
+    std::string view = "not in this build (ASIP_BUILD_VIEWER=OFF)";
+    if (viewer_assets::Embedded()) {
+      view = *out + "/view.html";
+      WriteFigure(view, scene, &flown, eval, "asip demo: flown trajectory (true world)");
+      view += " (open it in a browser)";
+    }
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << fmt::format(
@@ -74,7 +80,7 @@ void AddDemo(CLI::App& app) {
         "  flight         {}: coverage {:.2f} % (true world), {:.1f} m in {:.0f} s,\n"
         "                 {} collisions, min clearance {:.2f} m, {} viewpoints skipped\n"
         "  figures        {}/scene.svg, {}, {}\n"
-        "  3D viewer      {} (open it in a browser)\n"
+        "  3D viewer      {}\n"
         "  total time     {:.2f} s\n",
         scene_path, scene.walls.size(), scene.obstacles.size(), map.surface.faces.size(),
         map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path, pm.n_viewpoints,

@@ -6,10 +6,10 @@
 
 #include "commands.h"
 #include "eval/evaluate.h"
-#include "io/json_util.h"
-#include "io/metrics_report.h"
-#include "io/plan_json.h"
-#include "io/scene_json.h"
+#include "eval/metrics_report.h"
+#include "formats/json_util.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
 
 namespace asip::cli {
 

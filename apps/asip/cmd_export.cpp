@@ -5,14 +5,14 @@
 #include <memory>
 
 #include "commands.h"
+#include "eval/metrics_report.h"
 #include "flag_checks.h"
-#include "io/export_csv.h"
-#include "io/export_ply.h"
-#include "io/export_qgc.h"
-#include "io/json_util.h"
-#include "io/metrics_report.h"
-#include "io/plan_json.h"
-#include "io/scene_json.h"
+#include "formats/export_csv.h"
+#include "formats/export_qgc.h"
+#include "formats/json_util.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
+#include "render/export_ply.h"
 
 namespace asip::cli {
 

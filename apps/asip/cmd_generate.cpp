@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "io/scene_json.h"
+#include "formats/scene_json.h"
 #include "world/generator.h"
 
 namespace asip::cli {
@@ -25,9 +25,8 @@ void AddGenerate(CLI::App& app) {
   cmd->callback([opts, out] {
     const Scene scene = GenerateScene(*opts);
     SaveScene(scene, *out);
-    std::cout << "wrote " << *out << ": config " << opts->config << ", seed " << opts->seed
-              << ", " << scene.walls.size() << " components, " << scene.obstacles.size()
-              << " obstacles\n";
+    std::cout << "wrote " << *out << ": config " << opts->config << ", seed " << opts->seed << ", "
+              << scene.walls.size() << " components, " << scene.obstacles.size() << " obstacles\n";
   });
 }
 

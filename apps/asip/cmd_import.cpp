@@ -8,10 +8,10 @@
 
 #include "commands.h"
 #include "flag_checks.h"
-#include "io/dxf_import.h"
-#include "io/json_util.h"
-#include "io/ros_map.h"
-#include "io/scene_json.h"
+#include "formats/dxf_import.h"
+#include "formats/json_util.h"
+#include "formats/ros_map.h"
+#include "formats/scene_json.h"
 
 namespace asip::cli {
 namespace {

@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "commands.h"
+#include "config/plan_options_json.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
 #include "global/planner.h"
-#include "io/plan_json.h"
-#include "io/plan_options_json.h"
-#include "io/scene_json.h"
 
 namespace asip::cli {
 

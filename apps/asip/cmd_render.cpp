@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "io/figure.h"
-#include "io/metrics_report.h"
-#include "io/scene_json.h"
+#include "eval/metrics_report.h"
+#include "formats/scene_json.h"
+#include "render/figure.h"
 
 namespace asip::cli {
 

@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "commands.h"
+#include "config/sim_options_json.h"
 #include "eval/run_metrics.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
 #include "global/planner.h"
-#include "io/plan_json.h"
-#include "io/progress.h"
-#include "io/scene_json.h"
-#include "io/sim_options_json.h"
+#include "progress.h"
 #include "sim/mission.h"
 
 namespace asip::cli {

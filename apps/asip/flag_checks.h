@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "io/json_util.h"
+#include "formats/json_util.h"
 
 namespace asip::cli {
 

@@ -5,11 +5,12 @@
 #include <iostream>
 
 #include "commands.h"
-#include "io/json_util.h"
+#include "formats/json_util.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"asip: adaptive surface inspection planning for UAVs in partially known indoor "
-               "spaces"};
+  CLI::App app{
+      "asip: adaptive surface inspection planning for UAVs in partially known indoor "
+      "spaces"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "asip 0.1.0");
   asip::cli::AddGenerate(app);

@@ -48,8 +48,7 @@ EvalOptions EvalOptionsFromSettings(const nlohmann::ordered_json& settings,
   if (o.cell_size_m < 0.01) throw std::runtime_error("settings.cell_size_m: below 0.01 m");
   o.camera_rate_hz = PositiveField(settings, "camera_rate_hz", o.camera_rate_hz, "settings.");
   if (settings.contains("uav") && settings.at("uav").is_object()) {
-    o.uav_radius_m = PositiveField(settings.at("uav"), "radius_m", o.uav_radius_m,
-                                   "settings.uav.");
+    o.uav_radius_m = PositiveField(settings.at("uav"), "radius_m", o.uav_radius_m, "settings.uav.");
   }
   return o;
 }
@@ -126,9 +125,8 @@ PlanMetrics EvaluatePlan(const Scene& scene, const Plan& plan, const EvalOptions
 RunMetrics EvaluateRun(const Scene& scene, const Run& run, const EvalOptions& options,
                        CoverageMap* map) {
   RunMetrics rm;
-  CoverageMap m =
-      ComputeCoverage(scene, SampleTrajectory(run.trajectory, options.camera_rate_hz), true,
-                      options);
+  CoverageMap m = ComputeCoverage(scene, SampleTrajectory(run.trajectory, options.camera_rate_hz),
+                                  true, options);
   rm.coverage = m.coverage();
   std::vector<Vec3> pts;
   for (const auto& s : run.trajectory) pts.push_back(s.p);
@@ -171,8 +169,9 @@ RunMetrics EvaluateRun(const Scene& scene, const Run& run, const EvalOptions& op
   }
   if (run.metrics.contains("unreachable_viewpoints")) {
     const auto& u = run.metrics.at("unreachable_viewpoints");
-    rm.unreachable_viewpoints = u.is_array() ? static_cast<int>(u.size())
-                                : u.is_number() ? u.get<int>() : 0;
+    rm.unreachable_viewpoints = u.is_array()    ? static_cast<int>(u.size())
+                                : u.is_number() ? u.get<int>()
+                                                : 0;
   }
   if (run.metrics.contains("wall_time_s") && run.metrics.at("wall_time_s").is_number()) {
     rm.wall_time_s = run.metrics.at("wall_time_s").get<double>();

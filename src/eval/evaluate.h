@@ -13,10 +13,10 @@
 namespace asip {
 
 struct EvalOptions {
-  CameraModel camera;           ///< camera model (SPEC section 6 defaults)
-  double cell_size_m = 0.1;     ///< side of the square target cells, m
-  double camera_rate_hz = 10.0; ///< rate at which a run's camera poses are sampled, Hz
-  double uav_radius_m = 0.3;    ///< clearance below which a run sample is a collision, m
+  CameraModel camera;            ///< camera model (SPEC section 6 defaults)
+  double cell_size_m = 0.1;      ///< side of the square target cells, m
+  double camera_rate_hz = 10.0;  ///< rate at which a run's camera poses are sampled, Hz
+  double uav_radius_m = 0.3;     ///< clearance below which a run sample is a collision, m
 };
 
 /// Options as recorded in a plan's or run's settings (settings.camera, settings.cell_size_m,
@@ -47,23 +47,22 @@ struct PlanMetrics {
 };
 
 struct RunMetrics {
-  double coverage = 0.0;              ///< true world, poses sampled at camera_rate_hz
-  double length_m = 0.0;              ///< executed trajectory
+  double coverage = 0.0;  ///< true world, poses sampled at camera_rate_hz
+  double length_m = 0.0;  ///< executed trajectory
   double duration_s = 0.0;
-  double mean_abs_dyaw_rad = 0.0;     ///< yaw held at each visit (0 when no visits)
+  double mean_abs_dyaw_rad = 0.0;  ///< yaw held at each visit (0 when no visits)
   int n_visits = 0;
-  double min_clearance_m = 0.0;       ///< to true walls and obstacles over all samples
-  int collisions = 0;                 ///< entries into clearance < uav_radius_m
+  double min_clearance_m = 0.0;            ///< to true walls and obstacles over all samples
+  int collisions = 0;                      ///< entries into clearance < uav_radius_m
   double occluded_region_coverage = -1.0;  ///< -1 when the run has no plan or no such region
-  int unreachable_viewpoints = 0;     ///< as reported by the run (not recomputable)
-  double wall_time_s = 0.0;           ///< as reported by the run
+  int unreachable_viewpoints = 0;          ///< as reported by the run (not recomputable)
+  double wall_time_s = 0.0;                ///< as reported by the run
 };
 
 /// Camera poses of a plan: its viewpoints.
 std::vector<CameraPose> PlanPoses(const Plan& plan);
 /// Camera poses along a trajectory at rate_hz (linear in position, shortest-arc in yaw).
-std::vector<CameraPose> SampleTrajectory(const std::vector<TrajectorySample>& traj,
-                                         double rate_hz);
+std::vector<CameraPose> SampleTrajectory(const std::vector<TrajectorySample>& traj, double rate_hz);
 /// Mean |wrap(a[i+1] - a[i])|, 0 for fewer than two angles.
 double MeanAbsYawChange(const std::vector<double>& yaws);
 

@@ -44,8 +44,7 @@ std::pair<Vec2, Vec2> OccluderBounds(const std::vector<Segment2>& walls,
   return {lo, hi};
 }
 
-OcclusionIndex::OcclusionIndex(std::vector<Segment2> walls, std::vector<Aabb3> boxes,
-                               double grid_m)
+OcclusionIndex::OcclusionIndex(std::vector<Segment2> walls, std::vector<Aabb3> boxes, double grid_m)
     : walls_(std::move(walls)), boxes_(std::move(boxes)), grid_m_(grid_m) {
   const auto [lo, hi] = OccluderBounds(walls_, boxes_);
   // Keep the grid to at most ~4M cells whatever the extent.

@@ -51,8 +51,7 @@ bool OnSegment(const Vec2& a, const Vec2& b, const Vec2& c) {
 }  // namespace
 
 bool SegmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const int o1 = Orient(a, b, c), o2 = Orient(a, b, d), o3 = Orient(c, d, a),
-            o4 = Orient(c, d, b);
+  const int o1 = Orient(a, b, c), o2 = Orient(a, b, d), o3 = Orient(c, d, a), o4 = Orient(c, d, b);
   if (o1 != o2 && o3 != o4) return true;
   if (o1 == 0 && OnSegment(a, b, c)) return true;
   if (o2 == 0 && OnSegment(a, b, d)) return true;

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
-#include <functional>
 #include <numeric>
 
 namespace asip {
@@ -274,7 +274,8 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   }
   int gap_added = 0, pruned = 0;
   if (o.fill_gaps) {
-    std::vector<Candidate> gaps = FillGaps(ctx, SegmentOfColumn(segs, ts.columns.size()), o, &count);
+    std::vector<Candidate> gaps =
+        FillGaps(ctx, SegmentOfColumn(segs, ts.columns.size()), o, &count);
     gap_added = static_cast<int>(gaps.size());
     for (auto& g : gaps) vps.push_back(std::move(g));
   }
@@ -321,7 +322,8 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     if (dist[i + 1] < kInf) {
       reachable.push_back(static_cast<int>(i));
     } else {
-      draft.unreachable.push_back({vps[i].vp.p, vps[i].vp.yaw, "no collision-free path from the start"});
+      draft.unreachable.push_back(
+          {vps[i].vp.p, vps[i].vp.yaw, "no collision-free path from the start"});
     }
   }
   // Costs among start (node 0) and reachable viewpoints (node k + 1).
@@ -345,8 +347,8 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   topt.start_node = 0;
   topt.seed = o.seed;
   topt.time_limit_s = o.tsp_time_limit_s;
-  topt.max_iterations = o.tsp_iterations >= 0 ? o.tsp_iterations
-                                              : std::max<int64_t>(o.tsp_min_iterations, 20 * n);
+  topt.max_iterations =
+      o.tsp_iterations >= 0 ? o.tsp_iterations : std::max<int64_t>(o.tsp_min_iterations, 20 * n);
   const TspResult tour = SolveTsp(inst, topt);
   std::vector<int> order(tour.tour.begin() + 1, tour.tour.end());  // nodes 1..n-1
 
@@ -362,10 +364,10 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
     for (int k = 1; k < n; ++k) column_of[k] = cols_r[k - 1];
     auto d = [&](int a, int b) { return cost[static_cast<size_t>(a) * n + b]; };
     clusters = MergeOutliers(clusters, o.clusters, column_of, d);
-    clusters = LocalReorder(clusters, [&](int entry, const std::vector<int>& members,
-                                          const std::vector<int>& next) {
-      return ReorderCluster(entry < 0 ? 0 : entry, members, next, d, topt);
-    });
+    clusters = LocalReorder(
+        clusters, [&](int entry, const std::vector<int>& members, const std::vector<int>& next) {
+          return ReorderCluster(entry < 0 ? 0 : entry, members, next, d, topt);
+        });
   }
   for (size_t ci = 0; ci < clusters.size(); ++ci) {
     for (int k : clusters[ci].members) {

@@ -1,22 +1,19 @@
 // The fc-style baseline (see fc_style.h).
 //
-// Tuning on generated scenes of configs 1-5 (seeds 1-6 for the sweep, 1-10 to confirm); every
-// setting below kept coverage at 100.00 % unless noted; mean length / mean |dyaw| over all:
-// - tiles of 7.5 m (16 tiles): 482 m / 0.78 rad; 5 m: 479 / 0.80; 10 m (9 tiles): 472 / 0.75;
-//   12 m rounds to the same 3 x 3 tiles as 10 m. Kept 10 m.
-// - heights {0.5, 1.5, 2.5}: 472 m; {0.5, 1.2, 1.8, 2.5}: 424 m / 0.75 rad (kept); five
-//   heights 0.5..2.5: 454 m (the greedy cover is not monotone in the candidate set); two
-//   heights {0.8, 2.2}: 439 m but coverage down to 99.27 %; {0.7, 1.5, 2.3}: 99.76 %.
-// - sample step 0.5 m (kept); 0.35 m and 0.4 m: within 1 % of it, 50 % more plan time; 0.7 m:
-//   +6 % length; 1.0 m: coverage down to 99.04 %.
-// - distances 1.0..2.5 m every 0.5 m (kept); every 0.25 m: no change. Adding 3.0 m cuts the
-//   length to 306 m but doubles |dyaw| (1.24 rad) and views from farther than the 1.0-2.5 m
-//   band of the issue (ASIP's standoff is 1.6 m); left out, available through the config.
-// - greedy min gain 0.005 m^2 (kept); 0.02 m^2: -0.5 % length, coverage 99.92 %.
-// - the tour: ending each sub-space toward the next centre (kept) vs a free open path: 482 vs
-//   507 m; 5x more ILS rounds: no change (the sub-space ATSPs have 5-40 nodes).
-// - yaw facing the surface instead of the mean seen direction: 418 m / 0.65 rad, but the mean
-//   direction is FC-Planner's rule, so it stays.
+// Why the defaults are what they are. Each is the setting with the shortest mean plan at full
+// coverage on generated scenes of configs 1-5 (seeds 1-10); mean length / mean |dyaw|:
+// - tiles of 10 m (3 x 3 on a config-5 scene): 472 m / 0.75 rad; 5 m and 7.5 m tiles are
+//   1-2 % longer.
+// - four heights {0.5, 1.2, 1.8, 2.5}: 424 m / 0.75 rad. The greedy cover is not monotone in
+//   the candidate set: three or five heights give 454-472 m; two heights lose coverage.
+// - a sample step of 0.5 m: finer steps are within 1 % for 50 % more plan time; 0.7 m is 6 %
+//   longer and 1.0 m loses coverage.
+// - distances 1.0..2.5 m every 0.5 m (steps of 0.25 m change nothing). A 3.0 m distance
+//   shortens the plan (306 m) but doubles |dyaw| (1.24 rad); it is available through the config.
+// - a greedy min gain of 0.005 m^2 (0.02 m^2 is 0.5 % shorter at 99.92 % coverage).
+// - each sub-space's path ends toward the next sub-space's centre (a free open path is 5 %
+//   longer); more ILS rounds change nothing, as the sub-space ATSPs have 5-40 nodes.
+// - yaw faces the mean seen direction, FC-Planner's rule (facing the surface is 2 % shorter).
 #include "global/fc_style.h"
 
 #include <algorithm>

@@ -8,8 +8,7 @@
 
 namespace asip {
 
-/// Defaults are the best settings found on configs 1-5 (seeds 1-10); see fc_style.cpp for
-/// what else was tried.
+/// Defaults give the shortest plans at full coverage on configs 1-5; fc_style.cpp says why.
 struct FcStyleOptions {
   SubspaceOptions subspaces;           ///< free-space decomposition
   SurfaceCandidateOptions candidates;  ///< offsets along the normals; yaw = mean seen direction

@@ -8,8 +8,7 @@
 
 namespace asip {
 
-/// Defaults are the best settings found on configs 1-5 (seeds 1-10); see hcpp_style.cpp for
-/// what else was tried.
+/// Defaults give the shortest plans at full coverage on configs 1-5; hcpp_style.cpp says why.
 struct HcppStyleOptions {
   SubspaceOptions subspaces;                                           ///< free-space decomposition
   SurfaceCandidateOptions candidates = {.mean_direction_yaw = false};  ///< facing the surface

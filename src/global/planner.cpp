@@ -30,7 +30,8 @@ Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOp
   }
   std::string names;
   for (const auto& m : PlannerMethods()) names += (names.empty() ? "" : ", ") + m;
-  throw std::invalid_argument(fmt::format("--method: unknown method '{}' (one of: {})", method, names));
+  throw std::invalid_argument(
+      fmt::format("--method: unknown method '{}' (one of: {})", method, names));
 }
 
 }  // namespace asip

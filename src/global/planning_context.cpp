@@ -50,8 +50,7 @@ std::vector<std::vector<uint32_t>> PlanningContext::SeenSets(
 }
 
 double SteadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o) {
@@ -105,7 +104,8 @@ Plan AssemblePlan(const PlanningContext& ctx, PlanDraft draft, double t0_s) {
   plan.metrics["plan_time_s"] = 0.0;  // set last, below
   nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();
   for (const auto& u : draft.unreachable) {
-    unreachable.push_back({{"p", {u.p.x(), u.p.y(), u.p.z()}}, {"yaw", u.yaw}, {"reason", u.reason}});
+    unreachable.push_back(
+        {{"p", {u.p.x(), u.p.y(), u.p.z()}}, {"yaw", u.yaw}, {"reason", u.reason}});
   }
   plan.metrics["unreachable_viewpoints"] = static_cast<int>(draft.unreachable.size());
   for (auto it = draft.extra_metrics.begin(); it != draft.extra_metrics.end(); ++it) {

@@ -17,9 +17,9 @@ namespace asip {
 
 /// Settings common to all methods (SPEC section 6 defaults).
 struct CommonPlanOptions {
-  CameraModel camera;          ///< inspection camera
-  double cell_size_m = 0.1;    ///< side of the target cells used for coverage, m
-  TravelOptions travel;        ///< UAV radius and clearance of travel paths
+  CameraModel camera;        ///< inspection camera
+  double cell_size_m = 0.1;  ///< side of the target cells used for coverage, m
+  TravelOptions travel;      ///< UAV radius and clearance of travel paths
 };
 
 class PlanningContext {

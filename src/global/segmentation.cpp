@@ -12,7 +12,9 @@ namespace {
 // Neighbour lists of columns by a spatial hash with cells of the neighbour radius.
 std::vector<std::vector<int>> Neighbours(const TargetSurface& s, double radius) {
   const int n = static_cast<int>(s.columns.size());
-  auto key = [&](int x, int y) { return (static_cast<int64_t>(x) << 32) ^ static_cast<uint32_t>(y); };
+  auto key = [&](int x, int y) {
+    return (static_cast<int64_t>(x) << 32) ^ static_cast<uint32_t>(y);
+  };
   std::unordered_map<int64_t, std::vector<int>> hash;
   auto cell = [&](const Vec2& p, int* x, int* y) {
     *x = static_cast<int>(std::floor(p.x() / radius));

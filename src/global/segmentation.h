@@ -23,13 +23,13 @@ struct SegmentationOptions {
 /// A run of target columns with near-constant normal, ordered along its principal direction.
 struct SurfaceSegment {
   int id = 0;
-  int wall = -1;                ///< Scene wall of its faces, -1 for the boundary
-  std::vector<int> columns;     ///< TargetSurface column indices, in order along `dir`
-  Vec2 normal = Vec2::Zero();   ///< mean unit normal (pointing into free space)
-  Vec2 dir = Vec2::Zero();      ///< unit direction along the surface, normal on its left
-  Vec2 a = Vec2::Zero();        ///< first end on the surface, m
-  Vec2 b = Vec2::Zero();        ///< last end on the surface, m
-  double length_m = 0.0;        ///< summed width of its columns, m
+  int wall = -1;                   ///< Scene wall of its faces, -1 for the boundary
+  std::vector<int> columns;        ///< TargetSurface column indices, in order along `dir`
+  Vec2 normal = Vec2::Zero();      ///< mean unit normal (pointing into free space)
+  Vec2 dir = Vec2::Zero();         ///< unit direction along the surface, normal on its left
+  Vec2 a = Vec2::Zero();           ///< first end on the surface, m
+  Vec2 b = Vec2::Zero();           ///< last end on the surface, m
+  double length_m = 0.0;           ///< summed width of its columns, m
   double max_deviation_rad = 0.0;  ///< largest angle between a column normal and `normal`
 };
 

@@ -80,8 +80,10 @@ TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
   bny_ = std::max(1, static_cast<int>(std::ceil(grid_.ny() * grid_.resolution() / bucket_m_)));
   buckets_.assign(static_cast<size_t>(bnx_) * bny_, {});
   auto bucket_of = [&](const Vec2& p) {
-    const int x = std::clamp(static_cast<int>((p.x() - grid_.origin().x()) / bucket_m_), 0, bnx_ - 1);
-    const int y = std::clamp(static_cast<int>((p.y() - grid_.origin().y()) / bucket_m_), 0, bny_ - 1);
+    const int x =
+        std::clamp(static_cast<int>((p.x() - grid_.origin().x()) / bucket_m_), 0, bnx_ - 1);
+    const int y =
+        std::clamp(static_cast<int>((p.y() - grid_.origin().y()) / bucket_m_), 0, bny_ - 1);
     return y * bnx_ + x;
   };
   // Far enough out that the node's grid cell is free (the grid is conservative by up to a
@@ -172,8 +174,7 @@ std::vector<int> TravelGraph::VisibleNodes(const Vec2& a) const {
 }
 
 void TravelGraph::NodeDistancesFrom(const Vec2& a, std::vector<double>* d,
-                                    std::vector<int>* first_hop,
-                                    std::vector<int>* touched) const {
+                                    std::vector<int>* first_hop, std::vector<int>* touched) const {
   // d is all-infinite on entry (callers reset the touched entries).
   for (int s : VisibleNodes(a)) {
     const double ds = (nodes_[s] - a).norm();

@@ -13,17 +13,17 @@
 namespace asip {
 
 struct ViewpointOptions {
-  double standoff_m = 2.7;      ///< nominal distance from the surface (one row covers 3 m), m
-  double min_standoff_m = 0.7;  ///< closest standoff tried when the nominal one collides, m
-  double standoff_step_m = 0.1; ///< standoff decrement when looking for room, m
-  double overlap = 0.2;         ///< share of a footprint overlapping its neighbour's (0..0.9)
+  double standoff_m = 2.7;         ///< nominal distance from the surface (one row covers 3 m), m
+  double min_standoff_m = 0.7;     ///< closest standoff tried when the nominal one collides, m
+  double standoff_step_m = 0.1;    ///< standoff decrement when looking for room, m
+  double overlap = 0.2;            ///< share of a footprint overlapping its neighbour's (0..0.9)
   double vertical_overlap = 0.02;  ///< the same between rows of viewpoints (0..0.9)
   /// Rows must reach the lowest and highest cell centres, this far from floor and top, m
   /// (half the coverage cell size).
   double cell_margin_m = 0.05;
-  double uav_radius_m = 0.3;    ///< body radius, m
-  double margin_m = 0.1;        ///< clearance beyond the radius a viewpoint keeps, m
-  double min_z_m = 0.5;         ///< lowest flight height, m
+  double uav_radius_m = 0.3;      ///< body radius, m
+  double margin_m = 0.1;          ///< clearance beyond the radius a viewpoint keeps, m
+  double min_z_m = 0.5;           ///< lowest flight height, m
   double ceiling_margin_m = 0.5;  ///< highest flight height below the wall top, m
 };
 
@@ -33,7 +33,7 @@ struct SegmentViewpoint {
   int column = 0;  ///< position index along the segment (0 .. columns - 1)
   int row = 0;     ///< height index (0 = lowest)
   Vec3 p = Vec3::Zero();
-  double yaw = 0.0;      ///< facing the segment: atan2 of -normal
+  double yaw = 0.0;  ///< facing the segment: atan2 of -normal
   double standoff_m = 0.0;
 };
 

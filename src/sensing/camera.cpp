@@ -44,8 +44,8 @@ CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   sensing_internal::ReadJsonNumber(j, "range_max_m", 1e-3, 1e4, &c.range_max_m);
   sensing_internal::ReadJsonNumber(j, "max_incidence_deg", 0.0, 90.0, &c.max_incidence_deg);
   if (c.range_min_m >= c.range_max_m) {
-    throw std::runtime_error(fmt::format("range_min_m: {} is not below range_max_m = {}",
-                                         c.range_min_m, c.range_max_m));
+    throw std::runtime_error(
+        fmt::format("range_min_m: {} is not below range_max_m = {}", c.range_min_m, c.range_max_m));
   }
   return c;
 }
@@ -75,10 +75,10 @@ bool InView(const CameraFrustum& f, const CameraPose& pose, const Vec3& q, const
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
   const double cp = std::cos(pose.pitch), sp = std::sin(pose.pitch);
   const double fwd_h = cy * d.x() + sy * d.y();  // horizontal forward component
-  const double x = cp * fwd_h + sp * d.z();     // along the optical axis
+  const double x = cp * fwd_h + sp * d.z();      // along the optical axis
   if (x <= 0) return false;
-  const double y = -sy * d.x() + cy * d.y();    // left
-  const double z = -sp * fwd_h + cp * d.z();    // up
+  const double y = -sy * d.x() + cy * d.y();  // left
+  const double z = -sp * fwd_h + cp * d.z();  // up
   return std::abs(y) <= f.tan_h * x && std::abs(z) <= f.tan_v * x;
 }
 

@@ -31,7 +31,7 @@ struct CameraPose {
 /// Precomputed trigonometry of a camera model for the frustum tests.
 struct CameraFrustum {
   explicit CameraFrustum(const CameraModel& c);
-  double tan_h = 0.0, tan_v = 0.0;    ///< tangents of the half fields of view
+  double tan_h = 0.0, tan_v = 0.0;  ///< tangents of the half fields of view
   double cos_max_incidence = 0.0;
   double range_min = 0.0, range_max = 0.0;
 };

@@ -9,8 +9,6 @@
 
 namespace asip {
 
-
-
 LidarModel LidarFromJson(const nlohmann::json& j, const LidarModel& base) {
   if (!j.is_object()) throw std::runtime_error("lidar: not an object");
   LidarModel m = base;

@@ -67,5 +67,4 @@ Scan CastRays(const RayCaster& world, const CameraPose& pose, const std::vector<
 /// Sensor frame to world frame: yaw about z after pitch (up positive) about the body y axis.
 Vec3 BodyToWorld(const CameraPose& pose, const Vec3& v_body);
 
-
 }  // namespace asip

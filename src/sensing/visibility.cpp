@@ -8,8 +8,7 @@
 namespace asip {
 
 VisibilityEvaluator::VisibilityEvaluator(const TargetSurface& surface,
-                                         const OcclusionIndex& occluders,
-                                         const CameraModel& camera)
+                                         const OcclusionIndex& occluders, const CameraModel& camera)
     : surface_(surface), occluders_(occluders), camera_(camera), frustum_(camera) {
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& c : surface_.columns) {
@@ -17,8 +16,8 @@ VisibilityEvaluator::VisibilityEvaluator(const TargetSurface& surface,
     hi = hi.cwiseMax(c.xy);
   }
   if (surface_.columns.empty()) lo = hi = Vec2::Zero();
-  bucket_m_ = std::max({1.0, 0.5 * camera_.range_max_m,
-                        std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2048.0});
+  bucket_m_ = std::max(
+      {1.0, 0.5 * camera_.range_max_m, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2048.0});
   origin_ = lo;
   nx_ = static_cast<int>(std::floor((hi.x() - lo.x()) / bucket_m_)) + 1;
   ny_ = static_cast<int>(std::floor((hi.y() - lo.y()) / bucket_m_)) + 1;
@@ -36,9 +35,11 @@ void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const
   const Vec2 c = Xy(pose.p);
   const double r = frustum_.range_max;
   const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - r - origin_.x()) / bucket_m_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((c.x() + r - origin_.x()) / bucket_m_)));
+  const int x1 =
+      std::min(nx_ - 1, static_cast<int>(std::floor((c.x() + r - origin_.x()) / bucket_m_)));
   const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - r - origin_.y()) / bucket_m_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((c.y() + r - origin_.y()) / bucket_m_)));
+  const int y1 =
+      std::min(ny_ - 1, static_cast<int>(std::floor((c.y() + r - origin_.y()) / bucket_m_)));
   const int rows = surface_.rows();
   const Vec2 fwd(std::cos(pose.yaw), std::sin(pose.yaw));
   const bool level = pose.pitch == 0.0;
@@ -70,8 +71,7 @@ void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const
             occluders_.BoxCrossings(c, end, &crossings);
             checked_walls = true;
           }
-          if (!crossings.empty() &&
-              OcclusionIndex::CrossingsBlock(crossings, pose.p.z(), q.z())) {
+          if (!crossings.empty() && OcclusionIndex::CrossingsBlock(crossings, pose.p.z(), q.z())) {
             continue;
           }
           emit(static_cast<size_t>(col) * rows + row);

@@ -18,12 +18,12 @@ std::string Idx(const std::string& base, size_t i) { return fmt::format("{}[{}]"
 void CheckPolygon(const Polyline2& raw, const std::string& path) {
   const Polyline2 pts = DedupPoints(raw, true);
   if (pts.size() < 3) {
-    throw SceneError(path, fmt::format("polygon has {} distinct points, needs at least 3",
-                                       pts.size()));
+    throw SceneError(path,
+                     fmt::format("polygon has {} distinct points, needs at least 3", pts.size()));
   }
   if (auto x = FindSelfIntersection(pts, true)) {
-    throw SceneError(path, fmt::format("self-intersecting: edge {} crosses edge {}", x->first,
-                                       x->second));
+    throw SceneError(
+        path, fmt::format("self-intersecting: edge {} crosses edge {}", x->first, x->second));
   }
   if (std::abs(SignedArea(pts)) < 1e-9) throw SceneError(path, "polygon has no area");
 }
@@ -107,12 +107,12 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
       CheckPolygon(wall.points, path + ".points");
     } else {
       if (wall.thickness < 0) {
-        throw SceneError(path + ".thickness",
-                         fmt::format("negative thickness {}", wall.thickness));
+        throw SceneError(path + ".thickness", fmt::format("negative thickness {}", wall.thickness));
       }
       if (wall.points.size() < 2) {
         throw SceneError(path + ".points", fmt::format("an open wall needs at least 2 points, "
-                                                       "got {}", wall.points.size()));
+                                                       "got {}",
+                                                       wall.points.size()));
       }
       const Polyline2 pts = DedupPoints(wall.points, false);
       if (pts.size() < 2) throw SceneError(path + ".points", "zero-length wall");
@@ -134,9 +134,8 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     const Box& b = scene.obstacles[i];
     for (int k = 0; k < 3; ++k) {
       if (b.min[k] > b.max[k]) {
-        throw SceneError(Idx("obstacles", i),
-                         fmt::format("min exceeds max in {} ({} > {})", "xyz"[k], b.min[k],
-                                     b.max[k]));
+        throw SceneError(Idx("obstacles", i), fmt::format("min exceeds max in {} ({} > {})",
+                                                          "xyz"[k], b.min[k], b.max[k]));
       }
     }
   }

@@ -28,13 +28,13 @@ struct Box {
 
 /// Documented limits beyond which a scene is refused rather than risking memory or time.
 struct SceneLimits {
-  double max_extent_m = 1000.0;       ///< largest side of the boundary's bounding box, m
-  double max_wall_length_m = 20000.0; ///< total length of boundary and wall polylines, m
-  int max_points = 1000000;           ///< total polyline points
-  int max_obstacles = 100000;         ///< obstacle boxes
-  double max_wall_height_m = 100.0;   ///< m, wall_height (target cells grow with it)
-  double max_abs_coord_m = 1e6;       ///< largest |coordinate| of any point, box or start, m
-                                      ///< (beyond it doubles keep no millimetres)
+  double max_extent_m = 1000.0;        ///< largest side of the boundary's bounding box, m
+  double max_wall_length_m = 20000.0;  ///< total length of boundary and wall polylines, m
+  int max_points = 1000000;            ///< total polyline points
+  int max_obstacles = 100000;          ///< obstacle boxes
+  double max_wall_height_m = 100.0;    ///< m, wall_height (target cells grow with it)
+  double max_abs_coord_m = 1e6;        ///< largest |coordinate| of any point, box or start, m
+                                       ///< (beyond it doubles keep no millimetres)
 };
 
 struct Scene {

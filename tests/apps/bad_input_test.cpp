@@ -1,4 +1,4 @@
-// The bad-input catalogue (issue 6): every kind of broken scene, plan, run, ROS map, DXF file
+// The bad-input catalogue: every kind of broken scene, plan, run, ROS map, DXF file
 // and command line, run through the built program. Each case must give exactly one line on
 // stderr, naming the file (or flag) and the place, the exact text below, exit status 2, and
 // leave nothing in the output folder: no output file, no temporary file.

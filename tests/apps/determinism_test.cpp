@@ -1,4 +1,4 @@
-// Determinism (issue 6): the same inputs and seed give byte-identical plan and run files from the
+// Determinism: the same inputs and seed give byte-identical plan and run files from the
 // command line with --no-timing.
 #include <gtest/gtest.h>
 

@@ -83,10 +83,10 @@ TEST(ViewAdaptation, AdaptiveSeesMoreOfTheOccludedRegion) {
 }
 
 // With nothing hidden, the view is never adapted. In this generated scene the viewpoints near
-// a T wall's stem see cells whose rays pass the stem's end within a voxel: checked for blocking
-// in the live map with the reference walls voxelized, 150 cells were taken for occluded and
-// the yaw left the nominal one at 59 decisions. Blocking is now checked against the returns
-// the reference map does not explain.
+// a T wall's stem see cells whose rays pass the stem's end within a voxel: a blocking check in
+// a live map with the reference walls voxelized takes 150 cells for occluded and leaves the
+// nominal yaw at 59 decisions. Blocking is checked against the returns the reference map does
+// not explain, so nothing is adapted here.
 TEST(ViewAdaptation, NothingHiddenNothingAdapted) {
   GeneratorOptions g;
   g.config = 3;

@@ -36,7 +36,8 @@ RefWorld MakeWorld(const Scene& s, bool with_boxes) {
   };
   ring(w.boundary);
   for (const Wall& wall : s.walls) {
-    Polyline2 poly = wall.closed ? wall.points : WidenPolyline(wall.points, wall.thickness / 2).polygon;
+    Polyline2 poly =
+        wall.closed ? wall.points : WidenPolyline(wall.points, wall.thickness / 2).polygon;
     ring(poly);
     w.solids.push_back(poly);
   }
@@ -120,7 +121,8 @@ bool RefSeen(const CameraModel& cam, const CameraPose& pose, const RefCell& cell
   const Vec3 d = cell.c - pose.p;
   const double dist = d.norm();
   if (dist < cam.range_min_m || dist > cam.range_max_m) return false;
-  const double inc = std::acos(std::clamp(-(cell.n.x() * d.x() + cell.n.y() * d.y()) / dist, -1.0, 1.0));
+  const double inc =
+      std::acos(std::clamp(-(cell.n.x() * d.x() + cell.n.y() * d.y()) / dist, -1.0, 1.0));
   if (RadToDeg(inc) > cam.max_incidence_deg) return false;
   // Level camera: horizontal angle from the optical axis, and the pinhole's vertical angle.
   const double along = std::cos(pose.yaw) * d.x() + std::sin(pose.yaw) * d.y();

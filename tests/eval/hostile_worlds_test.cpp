@@ -1,4 +1,4 @@
-// Hostile but valid worlds (issue 6): a room with no door, a viewpoint inside a hidden box, a
+// Hostile but valid worlds: a room with no door, a viewpoint inside a hidden box, a
 // corridor blocked by a mapped block and by a hidden box, a single wall, 2,000 walls. The
 // planner and the simulator must finish, list what they cannot reach with a reason, and never
 // plan or fly through a wall (checked by segment intersection against every solid edge).

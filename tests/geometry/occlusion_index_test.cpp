@@ -43,10 +43,10 @@ TEST(OcclusionIndex, RaysThroughGridCornersAreNotMissed) {
 TEST(OcclusionIndex, BoxBlocksOnlyBetweenItsHeights) {
   const OcclusionIndex index({}, {{Vec3(2, -1, 0), Vec3(3, 1, 1.0)}});
   EXPECT_TRUE(index.Blocked({0, 0, 0.5}, {5, 0, 0.5}));
-  EXPECT_FALSE(index.Blocked({0, 0, 1.5}, {5, 0, 1.5}));   // passes over it
-  EXPECT_TRUE(index.Blocked({0, 0, 1.5}, {5, 0, 0.0}));    // descends through it
-  EXPECT_FALSE(index.Blocked({0, 2, 0.5}, {5, 2, 0.5}));   // beside it
-  EXPECT_FALSE(index.Blocked({0, 0, 0.5}, {1.9, 0, 0.5})); // stops short
+  EXPECT_FALSE(index.Blocked({0, 0, 1.5}, {5, 0, 1.5}));    // passes over it
+  EXPECT_TRUE(index.Blocked({0, 0, 1.5}, {5, 0, 0.0}));     // descends through it
+  EXPECT_FALSE(index.Blocked({0, 2, 0.5}, {5, 2, 0.5}));    // beside it
+  EXPECT_FALSE(index.Blocked({0, 0, 0.5}, {1.9, 0, 0.5}));  // stops short
 }
 
 TEST(ClipSegmentToRect, HandComputedInterval) {

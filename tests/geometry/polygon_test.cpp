@@ -26,8 +26,8 @@ TEST(PointInPolygon, InsideOutsideConcave) {
 
 TEST(SegmentsIntersect, CrossingTouchingAndApart) {
   EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 2}, {0, 2}, {2, 0}));
-  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 0}, {2, 0}, {3, 1}));    // shared end point
-  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));    // collinear overlap
+  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 0}, {2, 0}, {3, 1}));       // shared end point
+  EXPECT_TRUE(SegmentsIntersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));       // collinear overlap
   EXPECT_FALSE(SegmentsIntersect({0, 0}, {2, 0}, {2.001, 0}, {3, 0}));  // collinear apart
   EXPECT_FALSE(SegmentsIntersect({0, 0}, {1, 1}, {0, 1}, {0.4, 0.6 + 1e-3}));
 }

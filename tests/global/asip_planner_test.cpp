@@ -1,9 +1,8 @@
 // The ASIP method end to end on generated scenes: coverage, collision-free paths, clearance
 // of viewpoints, clusters that are runs of one segment, and determinism.
-#include "global/planner.h"
-
 #include <gtest/gtest.h>
 
+#include "global/planner.h"
 #include "world/generator.h"
 
 namespace asip {
@@ -39,7 +38,8 @@ TEST(AsipPlanner, CoversAndStaysClearOnGeneratedScenes) {
       const int steps = static_cast<int>((b - a).norm() / 0.05) + 1;
       for (int k = 0; k <= steps; ++k) {
         const Vec2 p = Xy(a + (b - a) * (double(k) / steps));
-        ASSERT_GE(solids.Clearance(p), 0.3 - 1e-6) << "config " << config << " at " << p.transpose();
+        ASSERT_GE(solids.Clearance(p), 0.3 - 1e-6)
+            << "config " << config << " at " << p.transpose();
       }
     }
     // Clusters are runs of one segment covering every viewpoint in order.

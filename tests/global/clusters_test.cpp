@@ -36,8 +36,7 @@ TEST(MergeOutlier, SmallClusterJoinsTheContiguousNeighbourOfItsSegment) {
   const auto cs = Remap({0, 1, 2, 5, 6, 7, 8, 3, 9, 4}, kSegment);
   ASSERT_EQ(cs.size(), 5u);
   const auto merged = MergeOutlier(cs, 2, kColumn, Dist);
-  EXPECT_EQ(Members(merged),
-            (std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}}));
+  EXPECT_EQ(Members(merged), (std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}}));
 }
 
 TEST(MergeOutlier, NonContiguousMergeIsRefused) {
@@ -63,14 +62,14 @@ TEST(LocalReorder, KeepsClusterOrderAndPassesTheEntry) {
   const auto cs = Remap({2, 0, 1, 7, 5, 6}, kSegment);
   std::vector<int> entries;
   std::vector<size_t> next_sizes;
-  const auto out = LocalReorder(cs, [&](int entry, const std::vector<int>& m,
-                                        const std::vector<int>& next) {
-    entries.push_back(entry);
-    next_sizes.push_back(next.size());
-    std::vector<int> sorted = m;
-    std::sort(sorted.begin(), sorted.end());
-    return sorted;
-  });
+  const auto out =
+      LocalReorder(cs, [&](int entry, const std::vector<int>& m, const std::vector<int>& next) {
+        entries.push_back(entry);
+        next_sizes.push_back(next.size());
+        std::vector<int> sorted = m;
+        std::sort(sorted.begin(), sorted.end());
+        return sorted;
+      });
   EXPECT_EQ(Flatten(out), (std::vector<int>{0, 1, 2, 5, 6, 7}));
   EXPECT_EQ(entries, (std::vector<int>{-1, 2}));
   EXPECT_EQ(next_sizes, (std::vector<size_t>{3, 0}));  // the next cluster, none after the last

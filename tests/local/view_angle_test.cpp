@@ -169,8 +169,8 @@ TEST(ViewAngle, ScannedNeedsObservedSpace) {
 }
 
 // The chosen angle is the weighted argmax among the candidates that see occluded cells, even
-// when another angle, seeing only ordinary cells, sums more (regression: the gate used to be
-// tested on the global argmax alone, and the nominal angle was kept).
+// when another angle, seeing only ordinary cells, sums more (a gate tested on the global argmax
+// alone would keep the nominal angle here).
 TEST(ViewAngle, TurnsTowardOccludedCellsWhenTheGlobalArgmaxSeesNone) {
   Fixture f;
   f.Occupy(Vec3(4.5, 5.2, 0.0), Vec3(5.5, 5.6, 2.0));

@@ -1,0 +1,171 @@
+// Simulator options from JSON (see sim_options_json.h).
+#include "config/sim_options_json.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "config/options_json_internal.h"
+#include "formats/json_util.h"
+
+namespace asip {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using io_internal::Read;
+using io_internal::Section;
+
+constexpr double kMaxUint64 = 18446744073709551615.0;
+
+void ReadViewAngle(const Json& j, const std::string& p, ViewAngleOptions* o) {
+  Read(j, p, "score_initial", 0.0, 1e6, &o->score_initial);
+  Read(j, p, "score_occluded", 0.0, 1e6, &o->score_occluded);
+  Read(j, p, "score_scanned", 0.0, 1e6, &o->score_scanned);
+  Read(j, p, "candidates", 4, 36000, &o->candidates);
+  Read(j, p, "update_hz", 1e-3, 1e3, &o->update_hz);
+  Read(j, p, "yaw_rate_max", 1e-3, 100.0, &o->yaw_rate_max);
+  Read(j, p, "min_score", 0.0, 1e9, &o->min_score);
+  Read(j, p, "min_gain", 1.0, 1e6, &o->min_gain);
+  Read(j, p, "cell_stride", 1, 1000, &o->cell_stride);
+  Read(j, p, "ray_end_margin_m", 0.0, 10.0, &o->ray_end_margin_m);
+  Read(j, p, "lookahead_viewpoints", 1, 1000, &o->lookahead_viewpoints);
+  Read(j, p, "blocked_fraction", 0.0, 1.0, &o->blocked_fraction);
+  Read(j, p, "scanned_needs_observed", 0, 1, &o->scanned_needs_observed);
+  if (o->score_occluded < o->score_initial) {  // ViewAnglePlanner requires occluded >= initial
+    const char* key = j.contains("score_occluded") ? "score_occluded" : "score_initial";
+    throw JsonPathError(JoinPath(p, key),
+                        fmt::format("score_occluded {} must not be below score_initial {}",
+                                    o->score_occluded, o->score_initial));
+  }
+}
+
+void ReadView(const Json& j, ViewAdaptationOptions* o) {
+  const Json& v = Section(j, "", "view");
+  ReadViewAngle(Section(v, "view", "planner"), "view.planner", &o->planner);
+  Read(v, "view", "max_dwell_s", 0.0, 1e4, &o->max_dwell_s);
+  Read(v, "view", "max_offset_m", 0.0, 100.0, &o->max_offset_m);
+  Read(v, "view", "offset_step_m", 1e-3, 100.0, &o->offset_step_m);
+  Read(v, "view", "offset_clearance_m", 0.0, 10.0, &o->offset_clearance_m);
+  Read(v, "view", "min_open_cells", 0, 1e9, &o->min_open_cells);
+  Read(v, "view", "look_speed_m_s", 1e-3, 100.0, &o->look_speed_m_s);
+}
+
+// `adapt` and the effective `view_adaptation` that SimOptionsToJson records.
+void ReadAdaptation(const Json& j, SimOptions* o) {
+  Read(j, "", "adapt", 0, 1, &o->adapt);
+  if (!j.contains("view_adaptation")) return;
+  const std::string text = ReadString(j.at("view_adaptation"), "view_adaptation");
+  try {
+    o->view_adaptation = ParseViewAdaptation(text);
+  } catch (const std::invalid_argument&) {
+    const std::string what = "'" + Printable(text) + "' is not one of nominal, yaw, yaw+position";
+    throw JsonPathError("view_adaptation", what);
+  }
+  if (o->view_adaptation == ViewAdaptation::kNominal) return;
+  if (j.contains("adapt") && !o->adapt) {
+    throw JsonPathError("view_adaptation",
+                        fmt::format("'{}' contradicts adapt = false (no adaptation)", text));
+  }
+  o->adapt = true;
+}
+
+// The live map through VoxelMapOptionsFromJson, whose messages "KEY: what" become paths below
+// `map`; then the conditions VoxelMap's constructor would refuse later.
+void ReadMap(const Json& j, VoxelMapOptions* m) {
+  if (!j.contains("map")) return;
+  const Json& s = Section(j, "", "map");
+  try {
+    *m = VoxelMapOptionsFromJson(nlohmann::json(s), *m);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find(": ");
+    if (colon == std::string::npos) throw JsonPathError("map", what);
+    throw JsonPathError("map." + what.substr(0, colon), what.substr(colon + 2));
+  }
+  const auto open = [](const char* key, double x, double lo, double hi) {
+    if (!(x > lo && x < hi)) {
+      throw JsonPathError(JoinPath("map", key), fmt::format("{} is not in ({}, {})", x, lo, hi));
+    }
+  };
+  open("prob_hit", m->prob_hit, 0.5, 1.0);
+  open("prob_miss", m->prob_miss, 0.0, 0.5);
+  open("clamp_min", m->clamp_min, 0.0, 1.0);
+  open("clamp_max", m->clamp_max, 0.0, 1.0);
+  open("occupancy_threshold", m->occupancy_threshold, 0.0, 1.0);
+  if (!(m->clamp_min < m->clamp_max)) {
+    throw JsonPathError("map.clamp_max",
+                        fmt::format("{} is not above clamp_min {}", m->clamp_max, m->clamp_min));
+  }
+}
+
+}  // namespace
+
+SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions o) {
+  try {
+    RequireObject(j, "(top level)");
+    // Exactly the keys SimOptionsToJson writes: a typo must not silently do nothing.
+    static const Json kKnown = SimOptionsToJson(SimOptions{});
+    io_internal::RejectUnknownKeys(j, "", kKnown);
+    Read(j, "", "physics_hz", 1.0, 1e4, &o.physics_hz);
+    Read(j, "", "control_hz", 1e-3, 1e4, &o.control_hz);
+    Read(j, "", "lidar_hz", 1e-3, 1e4, &o.lidar_hz);
+    Read(j, "", "field_hz", 1e-3, 1e4, &o.field_hz);
+    Read(j, "", "record_hz", 1e-3, 1e4, &o.record_hz);
+    Read(j, "", "lidar_horizontal_beams", 1, 1e5, &o.lidar_horizontal_beams);
+    Read(j, "", "lidar_vertical_beams", 1, 1e4, &o.lidar_vertical_beams);
+    Read(j, "", "depth_hz", 0.0, 1e4, &o.depth_hz);
+    Read(j, "", "depth_width", 1, 1e4, &o.depth_width);
+    Read(j, "", "depth_height", 1, 1e4, &o.depth_height);
+    Read(j, "", "down_hz", 0.0, 1e4, &o.down_hz);
+    Read(j, "", "down_rays", 1, 1e3, &o.down_rays);
+    Read(j, "", "down_fov_deg", 0.1, 179.0, &o.down_fov_deg);
+    Read(j, "", "down_range_m", 0.01, 1e3, &o.down_range_m);
+    Read(j, "", "lidar_insert_range_m", -1.0, 1e4, &o.lidar_insert_range_m);
+    Read(j, "", "uav_radius_m", 0.01, 5.0, &o.uav_radius_m);
+    Read(j, "", "v_max", 1e-3, 100.0, &o.v_max);
+    Read(j, "", "a_max", 1e-3, 100.0, &o.a_max);
+    Read(j, "", "yaw_rate_max", 1e-3, 100.0, &o.yaw_rate_max);
+    Read(j, "", "reach_tolerance_m", 1e-3, 100.0, &o.reach_tolerance_m);
+    Read(j, "", "yaw_tolerance_rad", 1e-3, 3.15, &o.yaw_tolerance_rad);
+    Read(j, "", "replan_after_s", 1e-3, 1e6, &o.replan_after_s);
+    Read(j, "", "give_up_after_s", 1e-3, 1e6, &o.give_up_after_s);
+    Read(j, "", "max_duration_s", 1e-3, 1e7, &o.max_duration_s);
+    Read(j, "", "first_viewpoint", 0, 2e9, &o.first_viewpoint);
+    Read(j, "", "max_viewpoints", -2e9, 2e9, &o.max_viewpoints);  // < 0: all
+    Read(j, "", "max_wall_time_s", 0.0, 1e7, &o.max_wall_time_s);
+    Read(j, "", "lidar_noise_std_m", 0.0, 1.0, &o.lidar_noise_std_m);
+    Read(j, "", "noise_seed", 0, kMaxUint64, &o.noise_seed);
+    ReadAdaptation(j, &o);
+    ReadView(j, &o.view);
+    Read(j, "", "cell_size_m", 0.01, 1.0, &o.cell_size_m);
+    Read(j, "", "guide_margin_m", 0.0, 5.0, &o.guide_margin_m);
+    Read(j, "", "static_planner", 0, 1, &o.static_planner);
+    Read(j, "", "static_sample_s", 1e-3, 10.0, &o.static_sample_s);
+    const Json& mpc = Section(j, "", "mpc");
+    Read(mpc, "mpc", "horizon", 1, 1000, &o.mpc.horizon);
+    Read(mpc, "mpc", "safety_margin", 0.0, 5.0, &o.mpc.safety_margin);
+    Read(mpc, "mpc", "obstacle_radius", 0.01, 100.0, &o.mpc.obstacle_radius);
+    Read(mpc, "mpc", "position_weight", 0.0, 1e6, &o.mpc.position_weight);
+    Read(mpc, "mpc", "velocity_weight", 0.0, 1e6, &o.mpc.velocity_weight);
+    Read(mpc, "mpc", "input_weight", 1e-6, 1e6, &o.mpc.input_weight);
+    const Json& follow = Section(j, "", "follow");
+    Read(follow, "follow", "v_ref", 1e-3, 100.0, &o.follow.v_ref);
+    Read(follow, "follow", "a_ref", 1e-3, 100.0, &o.follow.a_ref);
+    ReadMap(j, &o.map);
+  } catch (const JsonPathError& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+  try {
+    ValidateSimOptions(o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+  return o;
+}
+
+SimOptions LoadSimOptions(const std::string& path) {
+  if (path.empty()) return {};
+  return SimOptionsFromJson(ParseJson(ReadFileText(path), path), path);
+}
+
+}  // namespace asip

@@ -1,0 +1,81 @@
+// Metrics reports (see metrics_report.h).
+#include "eval/metrics_report.h"
+
+#include <fmt/format.h>
+
+#include "formats/json_util.h"
+
+namespace asip {
+
+nlohmann::ordered_json PlanMetricsToJson(const PlanMetrics& m) {
+  return {{"kind", "plan"},
+          {"coverage", m.coverage},
+          {"length_m", m.length_m},
+          {"mean_abs_dyaw_rad", m.mean_abs_dyaw_rad},
+          {"n_viewpoints", m.n_viewpoints}};
+}
+
+nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m) {
+  nlohmann::ordered_json j = {{"kind", "run"},
+                              {"coverage", m.coverage},
+                              {"length_m", m.length_m},
+                              {"duration_s", m.duration_s},
+                              {"mean_abs_dyaw_rad", m.mean_abs_dyaw_rad},
+                              {"n_visits", m.n_visits},
+                              {"min_clearance_m", m.min_clearance_m},
+                              {"collisions", m.collisions},
+                              {"unreachable_viewpoints", m.unreachable_viewpoints},
+                              {"wall_time_s", m.wall_time_s}};
+  if (m.occluded_region_coverage >= 0) {
+    j["occluded_region_coverage"] = m.occluded_region_coverage;
+  } else {
+    j["occluded_region_coverage"] = nullptr;  // no plan or nothing occluded
+  }
+  return j;
+}
+
+std::string FormatPlanMetrics(const PlanMetrics& m) {
+  return fmt::format(
+      "coverage            {:.2f} %\n"
+      "length_m            {:.2f} m\n"
+      "mean_abs_dyaw_rad   {:.3f} rad\n"
+      "n_viewpoints        {}\n",
+      100.0 * m.coverage, m.length_m, m.mean_abs_dyaw_rad, m.n_viewpoints);
+}
+
+std::string FormatRunMetrics(const RunMetrics& m) {
+  return fmt::format(
+      "coverage                  {:.2f} %\n"
+      "length_m                  {:.2f} m\n"
+      "duration_s                {:.1f} s\n"
+      "mean_abs_dyaw_rad         {:.3f} rad ({} visits)\n"
+      "min_clearance_m           {:.3f} m\n"
+      "collisions                {}\n"
+      "unreachable_viewpoints    {}\n"
+      "occluded_region_coverage  {}\n"
+      "wall_time_s               {:.2f} s\n",
+      100.0 * m.coverage, m.length_m, m.duration_s, m.mean_abs_dyaw_rad, m.n_visits,
+      m.min_clearance_m, m.collisions, m.unreachable_viewpoints,
+      m.occluded_region_coverage < 0 ? std::string("n/a")
+                                     : fmt::format("{:.2f} %", 100.0 * m.occluded_region_coverage),
+      m.wall_time_s);
+}
+
+EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const EvalOptions& base,
+                                const std::string& file) {
+  try {
+    return EvalOptionsFromSettings(settings, base);
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+}
+
+EvalOptions LoadEvalConfig(const std::string& path) {
+  if (path.empty()) return {};
+  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", path));
+  // A config file's keys are a plan's settings keys, so the messages say "settings." too.
+  return EvalOptionsFromFile(j, {}, path);
+}
+
+}  // namespace asip

@@ -1,0 +1,115 @@
+// Scene file reading and writing (see scene_json.h).
+#include "formats/scene_json.h"
+
+#include <fmt/format.h>
+
+#include "formats/json_util.h"
+
+namespace asip {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Polyline2 ReadPoints(const Json& v, const std::string& path) {
+  RequireArray(v, path);
+  Polyline2 pts;
+  for (size_t i = 0; i < v.size(); ++i) pts.push_back(ReadVec2(v[i], IndexPath(path, i)));
+  return pts;
+}
+
+Scene ParseScene(const Json& j) {
+  Scene s;
+  RequireObject(j, "(top level)");
+  const std::string format = ReadString(RequireKey(j, "format", ""), "format");
+  if (format != "asip-scene/1") {
+    throw JsonPathError(
+        "format", fmt::format("unknown format '{}', expected 'asip-scene/1'", Printable(format)));
+  }
+  s.wall_height = ReadNumberOr(j, "wall_height", 3.0, "");
+  s.boundary = ReadPoints(RequireKey(j, "boundary", ""), "boundary");
+  if (j.contains("walls")) {
+    const Json& walls = j.at("walls");
+    RequireArray(walls, "walls");
+    for (size_t i = 0; i < walls.size(); ++i) {
+      const std::string path = IndexPath("walls", i);
+      const Json& w = walls[i];
+      RequireObject(w, path);
+      Wall wall;
+      wall.points = ReadPoints(RequireKey(w, "points", path), JoinPath(path, "points"));
+      if (w.contains("closed")) wall.closed = ReadBool(w.at("closed"), JoinPath(path, "closed"));
+      wall.thickness = ReadNumberOr(w, "thickness", 0.2, path);
+      if (w.contains("kind")) wall.kind = ReadString(w.at("kind"), JoinPath(path, "kind"));
+      s.walls.push_back(std::move(wall));
+    }
+  }
+  if (j.contains("obstacles")) {
+    const Json& obs = j.at("obstacles");
+    RequireArray(obs, "obstacles");
+    for (size_t i = 0; i < obs.size(); ++i) {
+      const std::string path = IndexPath("obstacles", i);
+      RequireObject(obs[i], path);
+      Box b;
+      b.min = ReadVec3(RequireKey(obs[i], "min", path), JoinPath(path, "min"));
+      b.max = ReadVec3(RequireKey(obs[i], "max", path), JoinPath(path, "max"));
+      s.obstacles.push_back(b);
+    }
+  }
+  if (j.contains("start")) {
+    s.start = ReadVec3(j.at("start"), "start");
+    s.has_start = true;
+  }
+  return s;
+}
+
+}  // namespace
+
+Scene SceneFromJsonText(const std::string& text, const std::string& file,
+                        const SceneLimits& limits) {
+  const Json j = ParseJson(text, file);
+  try {
+    Scene s = ParseScene(j);
+    ValidateScene(s, limits);
+    return s;
+  } catch (const JsonPathError& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  } catch (const SceneError& e) {
+    throw InputError(fmt::format("{}: {}: {}", file, e.path(), e.what()));
+  }
+}
+
+Scene LoadScene(const std::string& path, const SceneLimits& limits) {
+  return SceneFromJsonText(ReadFileText(path), path, limits);
+}
+
+std::string SceneToJsonText(const Scene& scene) {
+  Json j;
+  j["format"] = "asip-scene/1";
+  j["wall_height"] = scene.wall_height;
+  Json boundary = Json::array();
+  for (const Vec2& p : scene.boundary) boundary.push_back(ToJson(p));
+  j["boundary"] = boundary;
+  Json walls = Json::array();
+  for (const Wall& w : scene.walls) {
+    Json jw;
+    Json pts = Json::array();
+    for (const Vec2& p : w.points) pts.push_back(ToJson(p));
+    jw["points"] = pts;
+    jw["closed"] = w.closed;
+    if (!w.closed) jw["thickness"] = w.thickness;
+    if (!w.kind.empty()) jw["kind"] = w.kind;
+    walls.push_back(jw);
+  }
+  j["walls"] = walls;
+  Json obstacles = Json::array();
+  for (const Box& b : scene.obstacles)
+    obstacles.push_back({{"min", ToJson(b.min)}, {"max", ToJson(b.max)}});
+  j["obstacles"] = obstacles;
+  if (scene.has_start) j["start"] = ToJson(scene.start);
+  return DumpPretty(j);
+}
+
+void SaveScene(const Scene& scene, const std::string& path) {
+  WriteFileAtomic(path, SceneToJsonText(scene));
+}
+
+}  // namespace asip

@@ -1,0 +1,148 @@
+// Mission benchmark and soak reports (see mission_report.h).
+#include "harness/mission_report.h"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <ostream>
+
+#include "harness/bench_global.h"
+#include "harness/bench_report.h"
+
+namespace asip {
+
+namespace {
+
+nlohmann::ordered_json SampleJson(const MissionSample& s) {
+  nlohmann::ordered_json j;
+  j["index"] = s.index;
+  j["config"] = s.config;
+  j["scene_seed"] = s.scene_seed;
+  j["obstacles"] = s.obstacles;
+  j["noise_std_m"] = s.noise_std_m;
+  j["first_viewpoint"] = s.first_viewpoint;
+  j["viewpoints_flown"] = s.viewpoints_flown;
+  j["visited"] = s.visited;
+  j["unreachable"] = s.unreachable;
+  j["coverage"] = s.coverage;
+  if (s.occluded_region_coverage >= 0) {
+    j["occluded_region_coverage"] = s.occluded_region_coverage;
+  } else {
+    j["occluded_region_coverage"] = nullptr;
+  }
+  j["length_m"] = s.length_m;
+  j["duration_s"] = s.duration_s;
+  j["min_clearance_m"] = s.min_clearance_m;
+  j["collisions"] = s.collisions;
+  j["hang"] = s.hang;
+  j["crashed"] = s.crashed;
+  if (s.crashed) j["error"] = s.error;
+  j["sim_time_s"] = s.sim_time_s;
+  j["wall_time_s"] = s.wall_time_s;
+  j["unreachable_reasons"] = s.reasons;
+  return j;
+}
+
+double RealTimeFactor(const MissionBenchReport& r) {
+  double wall = 0.0;
+  for (const MissionSample& s : r.samples) wall += s.wall_time_s;
+  return wall > 0 ? r.sim_time_s / wall : 0.0;
+}
+
+}  // namespace
+
+void PrintMissionBenchTable(const MissionBenchReport& report, std::ostream& out) {
+  std::map<int, std::vector<const MissionSample*>> by_config;
+  for (const MissionSample& s : report.samples) by_config[s.config].push_back(&s);
+  out << fmt::format("{:>6} {:>8} {:>16} {:>16} {:>16} {:>16} {:>9} {:>10} {:>11}\n", "config",
+                     "missions", "coverage %", "occluded cov %", "length m", "duration s",
+                     "min clr m", "collisions", "unreachable");
+  auto cell = [](const std::vector<double>& v, double scale) {
+    const auto [m, s] = MeanStd(v);
+    return fmt::format("{:.1f} +- {:.1f}", scale * m, scale * s);
+  };
+  for (const auto& [config, samples] : by_config) {
+    std::vector<double> cov, occ, len, dur;
+    double clr = 1e9;
+    int col = 0, unr = 0;
+    for (const MissionSample* s : samples) {
+      if (s->crashed) continue;
+      cov.push_back(s->coverage);
+      if (s->occluded_region_coverage >= 0) occ.push_back(s->occluded_region_coverage);
+      len.push_back(s->length_m);
+      dur.push_back(s->duration_s);
+      clr = std::min(clr, s->min_clearance_m);
+      col += s->collisions;
+      unr += s->unreachable;
+    }
+    out << fmt::format("{:>6} {:>8} {:>16} {:>16} {:>16} {:>16} {:>9.3f} {:>10} {:>11}\n", config,
+                       samples.size(), cell(cov, 100), cell(occ, 100), cell(len, 1), cell(dur, 1),
+                       cov.empty() ? 0.0 : clr, col, unr);
+  }
+  out << fmt::format(
+      "total: {} missions, {} collisions, {} crashes, {} hangs, min clearance {:.3f} m, "
+      "{} visited, {} unreachable, {} unaccounted, {:.0f} s simulated in {:.0f} s "
+      "({:.1f}x real time per mission)\n",
+      report.samples.size(), report.collisions, report.crashes, report.hangs,
+      report.min_clearance_m, report.visited, report.unreachable, report.unaccounted,
+      report.sim_time_s, report.wall_time_s, RealTimeFactor(report));
+  for (const MissionSample& s : report.samples) {
+    for (const std::string& r : s.reasons) {
+      out << fmt::format("  mission {} (config {} seed {}): viewpoint {}\n", s.index, s.config,
+                         s.scene_seed, r);
+    }
+  }
+}
+
+void PrintSoakTable(const MissionBenchReport& report, std::ostream& out) {
+  out << fmt::format(
+      "soak: {} missions, {} collisions, {} crashes, {} hangs, min clearance {:.3f} m, "
+      "{} viewpoints visited, {} unreachable, {} unaccounted, wall time {:.0f} s "
+      "({:.0f} s simulated, {:.1f}x real time per mission)\n",
+      report.samples.size(), report.collisions, report.crashes, report.hangs,
+      report.min_clearance_m, report.visited, report.unreachable, report.unaccounted,
+      report.wall_time_s, report.sim_time_s, RealTimeFactor(report));
+  for (const MissionSample& s : report.samples) {
+    if (!s.crashed && !s.hang && s.collisions == 0) continue;
+    out << fmt::format("  mission {} (config {} seed {} obstacles {} noise {:g} m): {}{}{}\n",
+                       s.index, s.config, s.scene_seed, s.obstacles, s.noise_std_m,
+                       s.crashed ? "crashed: " + s.error + " " : "", s.hang ? "hang " : "",
+                       s.collisions ? fmt::format("{} collisions", s.collisions) : "");
+  }
+}
+
+nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
+                                          const MissionBenchOptions& o) {
+  nlohmann::ordered_json j;
+  j["machine"] = MachineInfo();
+  nlohmann::ordered_json settings;
+  settings["configs"] = o.configs;
+  settings["instances"] = o.instances;
+  settings["seed"] = o.seed;
+  settings["obstacles"] = o.obstacles;
+  settings["threads"] = o.threads;
+  settings["missions"] = o.missions;
+  settings["max_obstacles"] = o.max_obstacles;
+  settings["noise_std_m"] = o.noise_std_m;
+  settings["window_viewpoints"] = o.window_viewpoints;
+  settings["mission_wall_limit_s"] = o.mission_wall_limit_s;
+  settings["sim"] = SimOptionsToJson(o.sim);
+  j["settings"] = settings;
+  j["missions"] = report.samples.size();
+  j["collisions"] = report.collisions;
+  j["crashes"] = report.crashes;
+  j["hangs"] = report.hangs;
+  j["min_clearance_m"] = report.min_clearance_m;
+  j["unreachable_viewpoints"] = report.unreachable;
+  j["visited_viewpoints"] = report.visited;
+  j["unaccounted_viewpoints"] = report.unaccounted;
+  j["wall_time_s"] = report.wall_time_s;
+  j["sim_time_s"] = report.sim_time_s;
+  j["real_time_factor"] = RealTimeFactor(report);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const MissionSample& s : report.samples) rows.push_back(SampleJson(s));
+  j["per_mission"] = rows;
+  return j;
+}
+
+}  // namespace asip

@@ -1,0 +1,231 @@
+// The 3D viewer page (see render_html.h).
+#include "render/render_html.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/error.h"
+#include "render/figure.h"
+#include "render/figure_layout.h"
+#include "render/viewer_assets.h"
+#include "render/viewer_mesh.h"
+#include "world/solids.h"
+
+namespace asip {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Metres rounded to 1 mm (short JSON numbers), radians to 1e-4.
+double Mm(double v) { return std::round(v * 1000.0) / 1000.0; }
+double Rad(double v) { return std::round(v * 10000.0) / 10000.0; }
+
+Json Points(const Polyline2& pts) {
+  Json a = Json::array();
+  for (const Vec2& p : pts) a.push_back({Mm(p.x()), Mm(p.y())});
+  return a;
+}
+
+Json Quads(const std::vector<WallQuad>& quads) {
+  Json a = Json::array();
+  for (const WallQuad& q : quads) {
+    for (double v : {q.a.x(), q.a.y(), q.b.x(), q.b.y(), q.z0, q.z1}) a.push_back(Mm(v));
+    a.push_back(static_cast<int>(q.state));
+  }
+  return a;
+}
+
+void AppendXyz(Json& a, const Vec3& p) {
+  a.push_back(Mm(p.x()));
+  a.push_back(Mm(p.y()));
+  a.push_back(Mm(p.z()));
+}
+
+Json Colours() {
+  using namespace figure_colours;
+  return {{"seen", kSeen},
+          {"over_half", kOverHalf},
+          {"under_half", kUnderHalf},
+          {"unseen", kUnseen},
+          {"target", kTarget},
+          {"wall", kWall},
+          {"obstacle", kObstacle},
+          {"obstacle_edge", kObstacleEdge},
+          {"viewpoint", kViewpoint},
+          {"trajectory", kTrajectory},
+          {"planned_flown", kPlannedFlown}};
+}
+
+std::string HtmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string JsonForScript(const nlohmann::ordered_json& j) {
+  const std::string text = j.dump();
+  std::string out;
+  out.reserve(text.size() + text.size() / 64);
+  for (char c : text) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
+                                  const EvalOptions& eval, const HtmlViewerOptions& options) {
+  const FigureCoverage fc = EvaluateForFigure(scene, input, eval);
+  const Plan* plan = nullptr;
+  const Run* run = nullptr;
+  if (input != nullptr) {
+    plan = std::get_if<Plan>(input);
+    run = std::get_if<Run>(input);
+    if (run != nullptr && run->plan) plan = &*run->plan;
+  }
+  const Solids solids(scene);
+  Json d;
+  d["format"] = "asip-viewer/1";
+  d["title"] = options.title;
+  d["input"] = run != nullptr ? "run" : plan != nullptr ? "plan" : "scene";
+  d["three"] = std::string(viewer_assets::ThreeVersion());
+  d["wall_height"] = scene.wall_height;
+  const auto [lo, hi] = Bounds(solids.boundary());
+  d["bounds"] = {Mm(lo.x()), Mm(lo.y()), Mm(hi.x()), Mm(hi.y())};
+  d["boundary"] = Points(solids.boundary());
+  Json outlines = Json::array();
+  for (const SolidOutline& o : solids.outlines()) outlines.push_back(Points(o.polygon));
+  d["solids"] = outlines;
+  Json boxes = Json::array();
+  if (options.show_obstacles) {
+    for (const Box& b : scene.obstacles) {
+      boxes.push_back({Mm(b.min.x()), Mm(b.min.y()), Mm(b.min.z()), Mm(b.max.x()), Mm(b.max.y()),
+                       Mm(b.max.z())});
+    }
+  }
+  d["obstacles"] = boxes;
+  const Vec3 start = StartOf(scene);
+  d["start"] = {Mm(start.x()), Mm(start.y()), Mm(start.z())};
+  d["colours"] = Colours();
+
+  WallQuadOptions qo;
+  qo.offset_m = options.face_offset_m;
+  qo.targets_only = fc.targets_only;
+  const std::vector<WallQuad> cells = CellQuads(fc.map, qo);
+  const std::vector<WallQuad> columns = ColumnQuads(fc.map, qo);
+  d["cell_quads"] = Quads(cells);
+  d["column_quads"] = Quads(columns);
+
+  Json path = Json::array(), traj = Json::array(), vps = Json::array();
+  if (plan != nullptr) {
+    if (!plan->path.empty()) {
+      for (const Vec3& p : plan->path) AppendXyz(path, p);
+    } else {
+      for (const Viewpoint& v : plan->viewpoints) AppendXyz(path, v.p);
+    }
+    for (const Viewpoint& v : plan->viewpoints) {
+      AppendXyz(vps, v.p);
+      vps.push_back(Rad(v.yaw));
+      vps.push_back(Rad(v.pitch));
+    }
+  }
+  size_t traj_points = 0;
+  if (run != nullptr && !run->trajectory.empty()) {
+    const size_t n = run->trajectory.size();
+    const size_t keep = std::clamp<size_t>(options.max_trajectory_points, 2, n);
+    for (size_t k = 0; k < keep; ++k) {  // evenly thinned, first and last kept
+      const size_t i = keep == 1 ? 0 : k * (n - 1) / (keep - 1);
+      AppendXyz(traj, run->trajectory[i].p);
+    }
+    traj_points = keep;
+  }
+  d["path"] = path;
+  d["trajectory"] = traj;
+  d["viewpoints"] = vps;
+  d["camera"] = {{"hfov_deg", eval.camera.hfov_deg}, {"vfov_deg", eval.camera.vfov_deg}};
+  d["frustum_depth_m"] = options.frustum_depth_m;
+  d["metrics"] = fc.notes;
+  d["counts"] = {{"target_faces", fc.map.surface.faces.size()},
+                 {"target_cells", fc.map.surface.cell_count()},
+                 {"cell_quads", cells.size()},
+                 {"column_quads", columns.size()},
+                 {"solids", solids.outlines().size()},
+                 {"obstacles", boxes.size()},
+                 {"path_points", path.size() / 3},
+                 {"trajectory_points", traj_points},
+                 {"viewpoints", vps.size() / 5}};
+  return d;
+}
+
+std::string RenderHtmlViewer(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
+                             const HtmlViewerOptions& options) {
+  if (!viewer_assets::Embedded()) {
+    throw InputError(
+        "this asip is built without the 3D viewer (ASIP_BUILD_VIEWER=OFF): render .svg or .png");
+  }
+  Json modules = Json::object();
+  for (const viewer_assets::Module& m : viewer_assets::Modules()) {
+    modules[std::string(m.specifier)] = std::string(m.text);
+  }
+  const std::string title = options.title.empty() ? "asip: 3D view" : options.title;
+  HtmlViewerOptions o = options;
+  o.title = title;
+  // The template's placeholders, filled in one pass (no inserted text is searched again).
+  const std::pair<std::string, std::string> fills[] = {
+      {"@ASIP_TITLE@", HtmlEscape(title)},
+      {"@ASIP_MODULES@", JsonForScript(modules)},
+      {"@ASIP_DATA@", JsonForScript(ViewerData(scene, input, eval, o))},
+      {"@ASIP_SCRIPT@", std::string(viewer_assets::ViewerScript())},
+  };
+  const std::string_view page = viewer_assets::PageTemplate();
+  std::string out;
+  out.reserve(page.size() + fills[1].second.size() + fills[2].second.size() +
+              fills[3].second.size() + 256);
+  size_t at = 0;
+  int filled[std::size(fills)] = {};
+  while (at < page.size()) {
+    size_t next = page.size();
+    int which = -1;
+    for (size_t k = 0; k < std::size(fills); ++k) {
+      const size_t p = page.find(fills[k].first, at);
+      if (p < next) {
+        next = p;
+        which = static_cast<int>(k);
+      }
+    }
+    out.append(page.substr(at, next - at));
+    if (which < 0) break;
+    out += fills[which].second;
+    at = next + fills[which].first.size();
+    ++filled[which];
+  }
+  for (size_t k = 0; k < std::size(fills); ++k) {
+    if (filled[k] == 0) throw std::logic_error("viewer.html: no placeholder " + fills[k].first);
+  }
+  return out;
+}
+
+}  // namespace asip

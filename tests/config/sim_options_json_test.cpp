@@ -1,0 +1,215 @@
+// The simulator's config file: SimOptionsToJson's record reads back to the same record (so a
+// run's settings.sim can be fed back), absent keys keep the base, and bad files give one-line
+// errors naming the file and the JSON path.
+#include "config/sim_options_json.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "config/plan_options_json.h"
+#include "formats/json_util.h"
+
+namespace asip {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string ErrorOf(const std::string& text, const SimOptions& base = {}) {
+  try {
+    SimOptionsFromJson(Json::parse(text), "cfg.json", base);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
+    return msg;
+  }
+  return "(no error)";
+}
+
+Json RoundTrip(const SimOptions& o) {
+  const Json text = Json::parse(SimOptionsToJson(o).dump());  // through the file's text
+  return SimOptionsToJson(SimOptionsFromJson(text, "cfg.json"));
+}
+
+// Every field that SimOptionsToJson records, changed from its default.
+SimOptions Modified() {
+  SimOptions o;
+  o.physics_hz = 40, o.control_hz = 8, o.lidar_hz = 12, o.field_hz = 4, o.record_hz = 20;
+  o.lidar_horizontal_beams = 120, o.lidar_vertical_beams = 8;
+  o.depth_hz = 2.5, o.depth_width = 16, o.depth_height = 12;
+  o.down_hz = 5, o.down_rays = 6, o.down_fov_deg = 45, o.down_range_m = 6;
+  o.lidar_insert_range_m = 12, o.uav_radius_m = 0.25;
+  o.v_max = 1.5, o.a_max = 2, o.yaw_rate_max = 1.2;
+  o.reach_tolerance_m = 0.25, o.yaw_tolerance_rad = 0.15;
+  o.replan_after_s = 4, o.give_up_after_s = 12, o.max_duration_s = 3600;
+  o.first_viewpoint = 3, o.max_viewpoints = 7, o.max_wall_time_s = 60;
+  o.lidar_noise_std_m = 0.02, o.noise_seed = 18446744073709551615ull;  // the largest seed
+  o.adapt = false;  // recorded as view_adaptation "nominal"
+  ViewAngleOptions& p = o.view.planner;
+  p.score_initial = 2, p.score_occluded = 40, p.score_scanned = 0.1, p.candidates = 180;
+  p.update_hz = 4, p.yaw_rate_max = 0.9, p.min_score = 10, p.min_gain = 1.1, p.cell_stride = 3;
+  p.ray_end_margin_m = 0.1, p.lookahead_viewpoints = 2, p.blocked_fraction = 0.05;
+  p.scanned_needs_observed = false;
+  o.view.max_dwell_s = 3, o.view.max_offset_m = 0.8, o.view.offset_step_m = 0.4;
+  o.view.offset_clearance_m = 0.3, o.view.min_open_cells = 4, o.view.look_speed_m_s = 0.4;
+  o.cell_size_m = 0.05, o.guide_margin_m = 0.2, o.static_planner = false;
+  o.static_sample_s = 0.05;
+  o.mpc.horizon = 15, o.mpc.safety_margin = 0.15, o.mpc.obstacle_radius = 2;
+  o.mpc.position_weight = 2, o.mpc.velocity_weight = 0.5, o.mpc.input_weight = 0.2;
+  o.follow.v_ref = 0.8, o.follow.a_ref = 0.5;
+  o.map.resolution_m = 0.2, o.map.prob_hit = 0.8, o.map.prob_miss = 0.3;
+  o.map.clamp_min = 0.1, o.map.clamp_max = 0.95, o.map.occupancy_threshold = 0.6;
+  o.map.insert_max_range_m = 5, o.map.max_voxels = 1'000'000;
+  return o;
+}
+
+// The JSON paths of the leaves of a that equal b's.
+void SameLeaves(const Json& a, const Json& b, const std::string& path,
+                std::vector<std::string>* same) {
+  if (a.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      SameLeaves(value, b.at(key), JoinPath(path, key), same);
+    }
+  } else if (a == b) {
+    same->push_back(path);
+  }
+}
+
+TEST(SimOptionsJson, DefaultsRoundTrip) {
+  EXPECT_EQ(RoundTrip(SimOptions{}), SimOptionsToJson(SimOptions{}));
+  EXPECT_EQ(SimOptionsToJson(LoadSimOptions("")), SimOptionsToJson(SimOptions{}));
+  EXPECT_EQ(SimOptionsToJson(SimOptionsFromJson(Json::object(), "cfg.json")),
+            SimOptionsToJson(SimOptions{}));
+}
+
+TEST(SimOptionsJson, ModifiedRoundTripCoversEveryKey) {
+  const SimOptions o = Modified();
+  // The test changes every recorded key, so a key the reader skips cannot pass unnoticed.
+  std::vector<std::string> same;
+  SameLeaves(SimOptionsToJson(o), SimOptionsToJson(SimOptions{}), "", &same);
+  EXPECT_TRUE(same.empty()) << "not changed by Modified(): " << same.front();
+  EXPECT_EQ(RoundTrip(o), SimOptionsToJson(o));
+  const SimOptions back = SimOptionsFromJson(SimOptionsToJson(o), "cfg.json");
+  EXPECT_EQ(back.noise_seed, 18446744073709551615ull);
+  EXPECT_FALSE(back.adapt);
+  EXPECT_EQ(EffectiveAdaptation(back), ViewAdaptation::kNominal);
+}
+
+TEST(SimOptionsJson, EveryAdaptationRoundTrips) {
+  for (bool adapt : {true, false}) {
+    for (ViewAdaptation mode :
+         {ViewAdaptation::kNominal, ViewAdaptation::kYaw, ViewAdaptation::kYawAndPosition}) {
+      SimOptions o;
+      o.adapt = adapt;
+      o.view_adaptation = mode;
+      EXPECT_EQ(RoundTrip(o), SimOptionsToJson(o)) << adapt << " " << ToString(mode);
+      const SimOptions back = SimOptionsFromJson(SimOptionsToJson(o), "cfg.json");
+      EXPECT_EQ(EffectiveAdaptation(back), EffectiveAdaptation(o));
+    }
+  }
+}
+
+TEST(SimOptionsJson, NestedKeyOverridesOnlyItself) {
+  const SimOptions o =
+      SimOptionsFromJson(Json::parse(R"({"view": {"planner": {"min_score": 5}}})"), "cfg.json");
+  EXPECT_EQ(o.view.planner.min_score, 5.0);
+  Json expected = SimOptionsToJson(SimOptions{});
+  expected["view"]["planner"]["min_score"] = 5.0;
+  EXPECT_EQ(SimOptionsToJson(o), expected);
+}
+
+TEST(SimOptionsJson, AbsentKeysKeepTheBase) {
+  SimOptions base;
+  base.a_max = 3.0;
+  base.adapt = false;
+  const SimOptions o = SimOptionsFromJson(
+      Json::parse(R"({"v_max": 2, "view_adaptation": "yaw+position"})"), "cfg.json", base);
+  EXPECT_EQ(o.v_max, 2.0);
+  EXPECT_EQ(o.a_max, 3.0);
+  EXPECT_EQ(EffectiveAdaptation(o), ViewAdaptation::kYawAndPosition);  // the mode sets adapt
+}
+
+TEST(SimOptionsJson, ErrorsNameTheFileAndPath) {
+  // wrong types
+  EXPECT_EQ(ErrorOf(R"({"v_max": "fast"})"), "cfg.json: v_max: expected a number, got a string");
+  EXPECT_EQ(ErrorOf(R"({"view": {"planner": {"scanned_needs_observed": 1}}})"),
+            "cfg.json: view.planner.scanned_needs_observed: expected true or false, got a number");
+  EXPECT_EQ(ErrorOf(R"({"mpc": {"horizon": 2.5}})"), "cfg.json: mpc.horizon: expected an integer");
+  EXPECT_EQ(ErrorOf(R"({"noise_seed": 1.5})"), "cfg.json: noise_seed: expected an integer");
+  EXPECT_EQ(ErrorOf(R"({"map": {"prob_hit": "high"}})"), "cfg.json: map.prob_hit: not a number");
+  // out of range
+  EXPECT_EQ(ErrorOf(R"({"mpc": {"horizon": 0}})"), "cfg.json: mpc.horizon: 0 is outside [1, 1000]");
+  EXPECT_EQ(ErrorOf(R"({"physics_hz": -50})"), "cfg.json: physics_hz: -50 is outside [1, 10000]");
+  EXPECT_EQ(ErrorOf(R"({"view": {"planner": {"candidates": 2}}})"),
+            "cfg.json: view.planner.candidates: 2 is outside [4, 36000]");
+  EXPECT_EQ(ErrorOf(R"({"map": {"prob_hit": 2}})"),
+            "cfg.json: map.prob_hit: 2 is outside [0.5, 1]");
+  EXPECT_EQ(ErrorOf(R"({"map": {"prob_hit": 0.5}})"),
+            "cfg.json: map.prob_hit: 0.5 is not in (0.5, 1)");
+  EXPECT_EQ(ErrorOf(R"({"map": {"clamp_min": 0.9, "clamp_max": 0.8}})"),
+            "cfg.json: map.clamp_max: 0.8 is not above clamp_min 0.9");
+  EXPECT_EQ(ErrorOf(R"({"view": {"planner": {"score_initial": 50}}})"),
+            "cfg.json: view.planner.score_initial: score_occluded 30 must not be below "
+            "score_initial 50");
+  EXPECT_EQ(ErrorOf(R"({"noise_seed": -1})"),
+            "cfg.json: noise_seed: -1 is outside [0, 1.8446744073709552e+19]");
+  // unknown keys, at any depth
+  EXPECT_EQ(ErrorOf(R"({"view": {"planner": {"min_scor": 5}}})"),
+            "cfg.json: view.planner.min_scor: unknown key (did you mean 'min_score'?)");
+  EXPECT_EQ(ErrorOf(R"({"map": {"resolution": 0.2}})"),
+            "cfg.json: map.resolution: unknown key (did you mean 'resolution_m'?)");
+  EXPECT_EQ(ErrorOf(R"({"follow": {"speed": 1}})"),
+            "cfg.json: follow.speed: unknown key (expected one of: v_ref, a_ref)");
+  EXPECT_EQ(ErrorOf(R"({"sim": {}})")
+                .rfind("cfg.json: sim: unknown key (expected one of: "
+                       "physics_hz, control_hz, ",
+                       0),
+            0u);
+  // the view adaptation
+  EXPECT_EQ(ErrorOf(R"({"view_adaptation": "yaw+pos"})"),
+            "cfg.json: view_adaptation: 'yaw+pos' is not one of nominal, yaw, yaw+position");
+  EXPECT_EQ(ErrorOf(R"({"view_adaptation": 1})"),
+            "cfg.json: view_adaptation: expected a string, got a number");
+  EXPECT_EQ(ErrorOf(R"({"adapt": false, "view_adaptation": "yaw"})"),
+            "cfg.json: view_adaptation: 'yaw' contradicts adapt = false (no adaptation)");
+  // sections that are not objects
+  EXPECT_EQ(ErrorOf(R"({"mpc": [1]})"), "cfg.json: mpc: expected an object, got an array");
+  EXPECT_EQ(ErrorOf(R"({"view": {"planner": 3}})"),
+            "cfg.json: view.planner: expected an object, got a number");
+  EXPECT_EQ(ErrorOf(R"({"map": null})"), "cfg.json: map: expected an object, got null");
+  EXPECT_EQ(ErrorOf("[]"), "cfg.json: (top level): expected an object, got an array");
+}
+
+TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
+  SimOptions base;
+  base.v_max = -1;  // beyond what a file can set
+  EXPECT_EQ(ErrorOf("{}", base),
+            "cfg.json: simulate: rates, limits and tolerances must be positive");
+}
+
+TEST(SimOptionsJson, LoadNamesTheMissingFile) {
+  try {
+    LoadSimOptions("/nonexistent/sim.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/sim.json: no such file");
+  }
+}
+
+// The readers' shared helpers take 64-bit integers exactly (the plan's seeds too).
+TEST(OptionsJsonHelpers, SixtyFourBitIntegers) {
+  const GlobalPlanOptions o =
+      PlanOptionsFromJson(Json::parse(R"({"asip": {"seed": 3000000000}})"), "p.json");
+  EXPECT_EQ(o.asip.seed, 3000000000u);
+  try {
+    PlanOptionsFromJson(Json::parse(R"({"asip": {"tsp_iterations": -2}})"), "p.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "p.json: asip.tsp_iterations: -2 is outside [-1, 1000000000000]");
+  }
+}
+
+}  // namespace
+}  // namespace asip
