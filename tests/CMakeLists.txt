@@ -1,5 +1,5 @@
-# One gtest executable per layer (tests/<layer>/*_test.cpp, linking asip_<layer>), discovered
-# by ctest.
+# One gtest executable per layer (tests/<layer>/*_test.cpp, linking that layer and the ones
+# below it), discovered by ctest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -52,8 +52,15 @@ foreach(layer ${test_layers})
     target_compile_definitions(${t} PRIVATE ASIP_BIN="$<TARGET_FILE:asip>")
     target_link_libraries(${t} PRIVATE asip_harness GTest::gtest_main)
     add_dependencies(${t} asip)
-  else()
-    target_link_libraries(${t} PRIVATE asip_${layer} GTest::gtest_main)
+  else()  # its layer and every layer below it (a simulator test plans, for example)
+    set(below "")
+    foreach(l ${ASIP_LAYERS})
+      list(APPEND below asip_${l})
+      if(l STREQUAL layer)
+        break()
+      endif()
+    endforeach()
+    target_link_libraries(${t} PRIVATE ${below} GTest::gtest_main)
   endif()
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${asip_test_timeout} ${test_env})
 endforeach()

@@ -268,7 +268,7 @@ TEST_F(Cli, DemoWritesItsFiles) {
   EXPECT_TRUE(fs::exists(P("demo/plan.svg")));
   EXPECT_TRUE(fs::exists(P("demo/run.json")));
   EXPECT_TRUE(fs::exists(P("demo/run.svg")));
-  EXPECT_EQ(fs::exists(P("demo/view.html")), viewer_assets::Embedded());
+  EXPECT_EQ(fs::exists(P("demo/view.html")), asip::viewer_assets::Embedded());
   EXPECT_NE(r.out.find(" 0 collisions"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("coverage       "), std::string::npos);
 }

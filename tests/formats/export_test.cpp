@@ -24,13 +24,6 @@ Plan SmallPlan() {
   return p;
 }
 
-Scene Room() {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
-  return s;
-}
-
 TEST(Export, HeadingIsClockwiseFromNorth) {
   EXPECT_DOUBLE_EQ(YawToHeadingDeg(0.0), 90.0);          // east
   EXPECT_DOUBLE_EQ(YawToHeadingDeg(kPi / 2), 0.0);       // north
