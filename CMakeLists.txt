@@ -25,7 +25,10 @@ endif()
 
 option(ASIP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(ASIP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 (after the build type's -O3, so it wins): half the compile time of -O3 and stack
+  # traces that keep their frames, as the AddressSanitizer documentation advises.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
