@@ -107,6 +107,109 @@ class Lattice {
   std::vector<uint8_t> state_;
 };
 
+// A search box larger than max_lattice_nodes gets its spacing scaled by the cube root of the
+// excess times this, so that rounding the node counts down cannot leave it above the cap.
+constexpr double kCoarseningMargin = 1.01;
+// Slack on an open-list entry's key before it counts as stale, m.
+constexpr double kStaleKeySlack_m = 1e-9;
+
+// The lattice's corner, far corner and spacing: the bounding box of start and goal grown by
+// bounds_margin, clipped to the height band, coarsened when it would exceed the node cap.
+struct SearchBox {
+  Vec3 lo, hi;     ///< corners, m
+  double res = 0;  ///< lattice spacing, m
+};
+
+SearchBox BoxAround(const Vec3& start, const Vec3& goal, const GridSearchOptions& o) {
+  SearchBox box;
+  Vec3& lo = box.lo;
+  Vec3& hi = box.hi;
+  lo = start.cwiseMin(goal).array() - o.bounds_margin;
+  hi = start.cwiseMax(goal).array() + o.bounds_margin;
+  lo.z() = std::max(lo.z(), std::min(o.z_min, std::min(start.z(), goal.z())));
+  hi.z() = std::min(hi.z(), std::max(o.z_max, std::max(start.z(), goal.z())));
+  double res = o.resolution;
+  const Vec3 extent = (hi - lo).cwiseMax(0.0);
+  const double lattice_nodes = ((extent / res).array().floor() + 1.0).prod();
+  if (lattice_nodes > static_cast<double>(o.max_lattice_nodes)) {
+    res *=
+        std::cbrt(lattice_nodes / static_cast<double>(std::max<int64_t>(1, o.max_lattice_nodes))) *
+        kCoarseningMargin;
+  }
+  box.res = res;
+  return box;
+}
+
+// A* over the 26-connected lattice from node s to node g. Returns kFound with *parent
+// holding the search tree, kNoPath or kLimit; counts expansions in *expansions.
+GridSearchStatus AStar(Lattice& lattice, int64_t s, int64_t g, double res, int64_t max_expansions,
+                       std::unordered_map<int64_t, int64_t>* parent, int64_t* expansions) {
+  const Vec3 goal_node = lattice.Position(g);
+  std::unordered_map<int64_t, double> cost;
+  using Entry = std::pair<double, int64_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  cost[s] = 0.0;
+  open.push({(lattice.Position(s) - goal_node).norm(), s});
+  while (!open.empty()) {
+    const auto [f, id] = open.top();
+    open.pop();
+    const double c = cost[id];
+    if (f > c + (lattice.Position(id) - goal_node).norm() + kStaleKeySlack_m) continue;  // stale
+    if (id == g) return GridSearchStatus::kFound;
+    if (++*expansions > max_expansions) return GridSearchStatus::kLimit;
+    int i, j, k;
+    lattice.Index(id, &i, &j, &k);
+    for (int di = -1; di <= 1; ++di) {
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int dk = -1; dk <= 1; ++dk) {
+          if (di == 0 && dj == 0 && dk == 0) continue;
+          const int64_t nb = lattice.Id(i + di, j + dj, k + dk);
+          if (nb < 0 || !lattice.Free(nb)) continue;
+          const double nc = c + res * std::sqrt(di * di + dj * dj + dk * dk);
+          auto it = cost.find(nb);
+          if (it != cost.end() && it->second <= nc) continue;
+          cost[nb] = nc;
+          (*parent)[nb] = id;
+          open.push({nc + (lattice.Position(nb) - goal_node).norm(), nb});
+        }
+      }
+    }
+  }
+  return GridSearchStatus::kNoPath;
+}
+
+// Start, the lattice nodes from s to g along the search tree, goal.
+std::vector<Vec3> TraceBack(const Lattice& lattice, std::unordered_map<int64_t, int64_t>& parent,
+                            int64_t s, int64_t g, const Vec3& start, const Vec3& goal) {
+  std::vector<Vec3> nodes = {goal};
+  for (int64_t id = g;; id = parent[id]) {
+    nodes.push_back(lattice.Position(id));
+    if (id == s) break;
+  }
+  nodes.push_back(start);
+  std::reverse(nodes.begin(), nodes.end());
+  return nodes;
+}
+
+// Greedy pruning: from each kept point jump to the farthest node still in sight.
+std::vector<Vec3> Shorten(const std::vector<Vec3>& nodes,
+                          const std::function<bool(const Vec3&)>& occupied, double line_step) {
+  std::vector<Vec3> path = {nodes.front()};
+  size_t cur = 0;
+  while (cur + 1 < nodes.size()) {
+    size_t next = cur + 1;
+    for (size_t cand = nodes.size() - 1; cand > cur + 1; --cand) {
+      if (LineFree(nodes[cur], nodes[cand], occupied, line_step)) {
+        next = cand;
+        break;
+      }
+    }
+    path.push_back(nodes[next]);
+    cur = next;
+  }
+  return path;
+}
+
 }  // namespace
 
 GridSearchResult GridSearch(const Vec3& start, const Vec3& goal,
@@ -122,20 +225,8 @@ GridSearchResult GridSearch(const Vec3& start, const Vec3& goal,
     result.path = {start, goal};
     return result;
   }
-  Vec3 lo = start.cwiseMin(goal).array() - o.bounds_margin;
-  Vec3 hi = start.cwiseMax(goal).array() + o.bounds_margin;
-  lo.z() = std::max(lo.z(), std::min(o.z_min, std::min(start.z(), goal.z())));
-  hi.z() = std::min(hi.z(), std::max(o.z_max, std::max(start.z(), goal.z())));
-  double res = o.resolution;
-  const Vec3 extent = (hi - lo).cwiseMax(0.0);
-  const double lattice_nodes = ((extent / res).array().floor() + 1.0).prod();
-  if (lattice_nodes > static_cast<double>(o.max_lattice_nodes)) {
-    res *=
-        std::cbrt(lattice_nodes / static_cast<double>(std::max<int64_t>(1, o.max_lattice_nodes))) *
-        1.01;
-  }
-  Lattice lattice(lo, hi, res, occupied);
-
+  const SearchBox box = BoxAround(start, goal, o);
+  Lattice lattice(box.lo, box.hi, box.res, occupied);
   const int64_t s = lattice.Snap(start, o.snap_radius, o.line_step);
   if (s < 0) {
     result.status = GridSearchStatus::kStartBlocked;
@@ -146,76 +237,11 @@ GridSearchResult GridSearch(const Vec3& start, const Vec3& goal,
     result.status = GridSearchStatus::kGoalBlocked;
     return result;
   }
-
-  const Vec3 goal_node = lattice.Position(g);
-  std::unordered_map<int64_t, double> cost;
   std::unordered_map<int64_t, int64_t> parent;
-  using Entry = std::pair<double, int64_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  cost[s] = 0.0;
-  open.push({(lattice.Position(s) - goal_node).norm(), s});
-  bool found = false;
-  while (!open.empty()) {
-    const auto [f, id] = open.top();
-    open.pop();
-    const double c = cost[id];
-    if (f > c + (lattice.Position(id) - goal_node).norm() + 1e-9) continue;  // stale entry
-    if (id == g) {
-      found = true;
-      break;
-    }
-    if (++result.expansions > o.max_expansions) {
-      result.status = GridSearchStatus::kLimit;
-      return result;
-    }
-    int i, j, k;
-    lattice.Index(id, &i, &j, &k);
-    for (int di = -1; di <= 1; ++di) {
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int dk = -1; dk <= 1; ++dk) {
-          if (di == 0 && dj == 0 && dk == 0) continue;
-          const int64_t nb = lattice.Id(i + di, j + dj, k + dk);
-          if (nb < 0 || !lattice.Free(nb)) continue;
-          const double nc = c + res * std::sqrt(di * di + dj * dj + dk * dk);
-          auto it = cost.find(nb);
-          if (it != cost.end() && it->second <= nc) continue;
-          cost[nb] = nc;
-          parent[nb] = id;
-          open.push({nc + (lattice.Position(nb) - goal_node).norm(), nb});
-        }
-      }
-    }
-  }
-  if (!found) {
-    result.status = GridSearchStatus::kNoPath;
-    return result;
-  }
-  std::vector<Vec3> nodes = {goal};
-  for (int64_t id = g;; id = parent[id]) {
-    nodes.push_back(lattice.Position(id));
-    if (id == s) break;
-  }
-  nodes.push_back(start);
-  std::reverse(nodes.begin(), nodes.end());
-  if (!o.shorten) {
-    result.path = std::move(nodes);
-  } else {
-    // Greedy pruning: from each kept point jump to the farthest node still in sight.
-    result.path = {nodes.front()};
-    size_t cur = 0;
-    while (cur + 1 < nodes.size()) {
-      size_t next = cur + 1;
-      for (size_t cand = nodes.size() - 1; cand > cur + 1; --cand) {
-        if (LineFree(nodes[cur], nodes[cand], occupied, o.line_step)) {
-          next = cand;
-          break;
-        }
-      }
-      result.path.push_back(nodes[next]);
-      cur = next;
-    }
-  }
-  result.status = GridSearchStatus::kFound;
+  result.status = AStar(lattice, s, g, box.res, o.max_expansions, &parent, &result.expansions);
+  if (result.status != GridSearchStatus::kFound) return result;
+  std::vector<Vec3> nodes = TraceBack(lattice, parent, s, g, start, goal);
+  result.path = o.shorten ? Shorten(nodes, occupied, o.line_step) : std::move(nodes);
   return result;
 }
 
