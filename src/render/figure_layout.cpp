@@ -16,6 +16,12 @@ using namespace figure_colours;
 constexpr const char* kTargetColour = kTarget;
 constexpr const char* kViewpointColour = kViewpoint;
 constexpr double kLeft = 70, kTop = 50, kBottom = 60, kLegend = 290;
+constexpr double kMapMargin_m = 0.5;     // free margin around the boundary's bounding box, m
+constexpr double kFaceMin_px = 2.5;      // narrowest stroke of a target face, px
+constexpr double kFaceWidth_m = 0.08;    // stroke of a target face at map scale, m
+constexpr double kAxisTicks = 8;         // about this many ticks along the longer axis
+constexpr double kSwatch_px = 26;        // width of a legend swatch, px
+constexpr double kScaleBarMax_px = 200;  // longest scale bar, px
 
 // A step of 1, 2 or 5 times a power of ten giving about `target` ticks over `span`.
 double NiceStep(double span, double target) {
@@ -44,6 +50,8 @@ class Frame {
     for (const Vec2& p : pts) out.push_back(P(p));
     return out;
   }
+  const Vec2& lo() const { return lo_; }
+  const Vec2& hi() const { return hi_; }
   double scale() const { return scale_; }
   double map_w() const { return map_w_; }
   double map_h() const { return map_h_; }
@@ -96,60 +104,61 @@ void ParseHexColour(const std::string& hex, double* r, double* g, double* b) {
   }
 }
 
-void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOptions& options,
-                FigureCanvas& c) {
-  const Solids solids(scene);
-  auto [lo, hi] = Bounds(solids.boundary());
-  const double margin = 0.5;
-  lo -= Vec2::Constant(margin);
-  hi += Vec2::Constant(margin);
-  const Frame f(lo, hi, options.width_px);
-  const double W = kLeft + f.map_w() + kLegend;
-  const double H = kTop + f.map_h() + kBottom;
-  c.Begin(W, H);
-  c.Polygon(Rect(0, 0, W, H), {"#ffffff", 1.0}, {});
-  c.Text({kLeft, 22}, options.title.empty() ? "asip: top view" : options.title, {16, true});
+namespace {
 
-  // Solid all around (so that structure joined to the boundary reads as solid), the free
-  // space, then solids.
+// Pen of the planned path: dashed under a flown trajectory, solid alone.
+Pen PlanPen(bool flown) {
+  return {flown ? kPlannedFlown : kTrajectory, 1.5,
+          flown ? std::vector<double>{5, 3} : std::vector<double>{}};
+}
+Paint ObstacleFill() { return {kObstacle, 0.55}; }
+Pen ObstaclePen() { return {kObstacleEdge, 1, {4, 2}}; }
+
+// White page, title, then solid all around (so that structure joined to the boundary reads as
+// solid), the free space, then solids.
+void DrawMap(const Solids& solids, const Frame& f, double W, double H, const std::string& title,
+             FigureCanvas& c) {
+  c.Polygon(Rect(0, 0, W, H), {"#ffffff", 1.0}, {});
+  c.Text({kLeft, 22}, title.empty() ? "asip: top view" : title, {16, true});
   c.Polygon(Rect(kLeft, kTop, f.map_w(), f.map_h()), {"#dedede", 1.0}, {});
   c.Polygon(f.P(solids.boundary()), {"#f7f7f7", 1.0}, {"#333333", 2, {}});
   for (const SolidOutline& o : solids.outlines()) {
     c.Polygon(f.P(o.polygon), {kWall, 1.0}, {"#333333", 1, {}});
   }
-  // Target faces, coloured per column by the share of its cells seen.
-  const double face_px = std::max(2.5, 0.08 * f.scale());
-  if (layers.coverage) {
-    const TargetSurface& ts = layers.coverage->surface;
-    const int rows = ts.rows();
-    for (size_t k = 0; k < ts.columns.size(); ++k) {
-      int n = 0;
-      for (int r = 0; r < rows; ++r) n += layers.coverage->seen[k * rows + r] ? 1 : 0;
-      const CellColumn& col = ts.columns[k];
-      const Face& face = ts.faces[col.face];
-      const Vec2 dir = (face.b - face.a).normalized();
-      const Vec2 off = face.normal * (0.5 * face_px / f.scale());
-      const Vec2 a = col.xy - 0.5 * col.width * dir + off;
-      const Vec2 b = col.xy + 0.5 * col.width * dir + off;
-      const std::string colour = layers.targets_only ? std::string(kTargetColour)
-                                                     : SeenColour(static_cast<double>(n) / rows);
-      Segment(c, f.P(a), f.P(b), {colour, face_px, {}});
-    }
+}
+
+// Target faces, coloured per column by the share of its cells seen.
+void DrawCoverage(const RenderLayers& layers, const Frame& f, FigureCanvas& c) {
+  const double face_px = std::max(kFaceMin_px, kFaceWidth_m * f.scale());
+  if (!layers.coverage) return;
+  const TargetSurface& ts = layers.coverage->surface;
+  const int rows = ts.rows();
+  for (size_t k = 0; k < ts.columns.size(); ++k) {
+    int n = 0;
+    for (int r = 0; r < rows; ++r) n += layers.coverage->seen[k * rows + r] ? 1 : 0;
+    const CellColumn& col = ts.columns[k];
+    const Face& face = ts.faces[col.face];
+    const Vec2 dir = (face.b - face.a).normalized();
+    const Vec2 off = face.normal * (0.5 * face_px / f.scale());
+    const Vec2 a = col.xy - 0.5 * col.width * dir + off;
+    const Vec2 b = col.xy + 0.5 * col.width * dir + off;
+    const std::string colour = layers.targets_only ? std::string(kTargetColour)
+                                                   : SeenColour(static_cast<double>(n) / rows);
+    Segment(c, f.P(a), f.P(b), {colour, face_px, {}});
   }
-  // Hidden obstacles.
-  const Paint obstacle_fill{kObstacle, 0.55};
-  const Pen obstacle_pen{kObstacleEdge, 1, {4, 2}};
-  if (options.show_obstacles) {
-    for (const Box& b : scene.obstacles) {
-      c.Polygon(Rect(f.X(b.min.x()), f.Y(b.max.y()), (b.max.x() - b.min.x()) * f.scale(),
-                     (b.max.y() - b.min.y()) * f.scale()),
-                obstacle_fill, obstacle_pen);
-    }
+}
+
+// Hidden obstacles.
+void DrawObstacles(const Scene& scene, const Frame& f, FigureCanvas& c) {
+  for (const Box& b : scene.obstacles) {
+    c.Polygon(Rect(f.X(b.min.x()), f.Y(b.max.y()), (b.max.x() - b.min.x()) * f.scale(),
+                   (b.max.y() - b.min.y()) * f.scale()),
+              ObstacleFill(), ObstaclePen());
   }
-  // Planned path, executed trajectory, viewpoints.
-  const bool flown = layers.trajectory != nullptr;
-  const Pen plan_pen{flown ? kPlannedFlown : kTrajectory, 1.5,
-                     flown ? std::vector<double>{5, 3} : std::vector<double>{}};
+}
+
+// Planned path, executed trajectory, viewpoints with their yaw arrows.
+void DrawFlight(const RenderLayers& layers, double arrow_m, const Frame& f, FigureCanvas& c) {
   if (layers.plan) {
     Polyline2 path;
     if (!layers.plan->path.empty()) {
@@ -157,7 +166,7 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     } else {
       for (const Viewpoint& v : layers.plan->viewpoints) path.push_back(Xy(v.p));
     }
-    c.Polyline(f.P(path), plan_pen);
+    c.Polyline(f.P(path), PlanPen(layers.trajectory != nullptr));
   }
   if (layers.trajectory) {
     Polyline2 path;
@@ -167,21 +176,28 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
   if (layers.plan) {
     for (const Viewpoint& v : layers.plan->viewpoints) {
       const Vec2 p = Xy(v.p);
-      const Vec2 q = p + options.arrow_m * Vec2(std::cos(v.yaw), std::sin(v.yaw));
+      const Vec2 q = p + arrow_m * Vec2(std::cos(v.yaw), std::sin(v.yaw));
       c.Circle(f.P(p), 2.5, {kViewpointColour, 1.0}, {});
       Arrow(c, f.P(p), f.P(q), kViewpointColour, 1.2);
     }
   }
-  // Start.
+}
+
+// The start: a cross in a circle.
+void DrawStart(const Scene& scene, const Frame& f, FigureCanvas& c) {
   const Vec2 s = f.P(Xy(StartOf(scene)));
   const Pen start_pen{"#000000", 2.5, {}};
   Segment(c, s - Vec2(7, 0), s + Vec2(7, 0), start_pen);
   Segment(c, s - Vec2(0, 7), s + Vec2(0, 7), start_pen);
   c.Circle(s, 5, {}, {"#000000", 1.5, {}});
+}
 
-  // Axes with ticks in metres.
+// Axes with ticks in metres.
+void DrawAxes(const Frame& f, FigureCanvas& c) {
+  const Vec2& lo = f.lo();
+  const Vec2& hi = f.hi();
   const Pen axis{"#000000", 1, {}};
-  const double step = NiceStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 8);
+  const double step = NiceStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), kAxisTicks);
   const double y_axis = kTop + f.map_h();
   Segment(c, {kLeft, y_axis}, {kLeft + f.map_w(), y_axis}, axis);
   Segment(c, {kLeft, kTop}, {kLeft, y_axis}, axis);
@@ -196,19 +212,22 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
   }
   c.Text({kLeft + 0.5 * f.map_w(), y_axis + 38}, "x [m]", {13, false, A::kMiddle});
   c.Text({18, kTop + 0.5 * f.map_h()}, "y [m]", {13, false, A::kMiddle, -90});
+}
 
-  // Legend: a 26 px swatch and its label per entry.
-  const double lx = kLeft + f.map_w() + 25;
-  double ly = kTop + 10;
+// Legend from (lx, top): a swatch and its label per entry drawn, then the notes; returns the
+// y (px) below its last line.
+double DrawLegend(const Scene& scene, const RenderLayers& layers, const RenderOptions& options,
+                  double lx, double top, FigureCanvas& c) {
+  double ly = top;
   const auto label = [&](const std::string& text) {
     c.Text({lx + 34, ly + 5}, text, {});
     ly += 24;
   };
   const auto line_entry = [&](const Pen& pen, const std::string& text) {
-    Segment(c, {lx, ly}, {lx + 26, ly}, pen);
+    Segment(c, {lx, ly}, {lx + kSwatch_px, ly}, pen);
     label(text);
   };
-  c.Polygon(Rect(lx, ly - 6, 26, 12), {kWall, 1.0}, {});
+  c.Polygon(Rect(lx, ly - 6, kSwatch_px, 12), {kWall, 1.0}, {});
   label("wall (reference map)");
   if (layers.coverage && layers.targets_only) {
     line_entry({kTargetColour, 5, {}}, "target face (to inspect)");
@@ -219,14 +238,14 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     line_entry({kUnseen, 5, {}}, "target face, unseen");
   }
   if (options.show_obstacles && !scene.obstacles.empty()) {
-    c.Polygon(Rect(lx, ly - 6, 26, 12), obstacle_fill, obstacle_pen);
+    c.Polygon(Rect(lx, ly - 6, kSwatch_px, 12), ObstacleFill(), ObstaclePen());
     label("hidden obstacle (not in map)");
   }
   if (layers.plan) {
     c.Circle({lx + 6, ly}, 3, {kViewpointColour, 1.0}, {});
     Arrow(c, {lx + 6, ly}, {lx + 24, ly}, kViewpointColour, 1.2);
     label("viewpoint and yaw");
-    line_entry(plan_pen, "planned path");
+    line_entry(PlanPen(layers.trajectory != nullptr), "planned path");
   }
   if (layers.trajectory) line_entry({kTrajectory, 2, {}}, "flown trajectory");
   c.Circle({lx + 13, ly}, 5, {}, {"#000000", 1.5, {}});
@@ -236,21 +255,47 @@ void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOpti
     c.Text({lx, ly}, note, {});
     ly += 18;
   }
-  // Scale bar: the longest 1-2-5 length that fits the legend column.
+  return ly;
+}
+
+// Scale bar at (lx, ly): the longest 1-2-5 length that fits the legend column.
+void DrawScaleBar(const Frame& f, double lx, double ly, FigureCanvas& c) {
   double bar_m = 0.1;
-  for (double p = 0.1; p * f.scale() <= 200.0; p *= 10.0) {
+  for (double p = 0.1; p * f.scale() <= kScaleBarMax_px; p *= 10.0) {
     for (double m : {1.0, 2.0, 5.0}) {
-      if (m * p * f.scale() <= 200.0) bar_m = m * p;
+      if (m * p * f.scale() <= kScaleBarMax_px) bar_m = m * p;
     }
   }
-  ly += 16;
   const Pen bar{"#000000", 2, {}};
   const double bx = lx + bar_m * f.scale();
   Segment(c, {lx, ly}, {bx, ly}, bar);
   Segment(c, {lx, ly - 5}, {lx, ly + 5}, bar);
   Segment(c, {bx, ly - 5}, {bx, ly + 5}, bar);
   c.Text({lx + 0.5 * bar_m * f.scale(), ly + 20}, fmt::format("{:g} m", bar_m),
-         {13, false, A::kMiddle});
+         {13, false, TextStyle::Anchor::kMiddle});
+}
+
+}  // namespace
+
+void DrawFigure(const Scene& scene, const RenderLayers& layers, const RenderOptions& options,
+                FigureCanvas& c) {
+  const Solids solids(scene);
+  auto [lo, hi] = Bounds(solids.boundary());
+  lo -= Vec2::Constant(kMapMargin_m);
+  hi += Vec2::Constant(kMapMargin_m);
+  const Frame f(lo, hi, options.width_px);
+  const double W = kLeft + f.map_w() + kLegend;
+  const double H = kTop + f.map_h() + kBottom;
+  c.Begin(W, H);
+  DrawMap(solids, f, W, H, options.title, c);
+  DrawCoverage(layers, f, c);
+  if (options.show_obstacles) DrawObstacles(scene, f, c);
+  DrawFlight(layers, options.arrow_m, f, c);
+  DrawStart(scene, f, c);
+  DrawAxes(f, c);
+  const double lx = kLeft + f.map_w() + 25;
+  const double ly = DrawLegend(scene, layers, options, lx, kTop + 10, c);
+  DrawScaleBar(f, lx, ly + 16, c);
   c.End();
 }
 
