@@ -80,6 +80,65 @@ std::string HtmlEscape(const std::string& s) {
   return out;
 }
 
+// Scene layers of the viewer data: wall height, bounds, boundary, solids, obstacles (none
+// when hidden), start and the colour table.
+void AddScene(const Scene& scene, const Solids& solids, bool show_obstacles, Json& d) {
+  d["wall_height"] = scene.wall_height;
+  const auto [lo, hi] = Bounds(solids.boundary());
+  d["bounds"] = {Mm(lo.x()), Mm(lo.y()), Mm(hi.x()), Mm(hi.y())};
+  d["boundary"] = Points(solids.boundary());
+  Json outlines = Json::array();
+  for (const SolidOutline& o : solids.outlines()) outlines.push_back(Points(o.polygon));
+  d["solids"] = outlines;
+  Json boxes = Json::array();
+  if (show_obstacles) {
+    for (const Box& b : scene.obstacles) {
+      boxes.push_back({Mm(b.min.x()), Mm(b.min.y()), Mm(b.min.z()), Mm(b.max.x()), Mm(b.max.y()),
+                       Mm(b.max.z())});
+    }
+  }
+  d["obstacles"] = boxes;
+  const Vec3 start = StartOf(scene);
+  d["start"] = {Mm(start.x()), Mm(start.y()), Mm(start.z())};
+  d["colours"] = Colours();
+}
+
+// Flat coordinate arrays of the flight layers, rounded to 1 mm.
+struct FlightArrays {
+  Json path = Json::array();  ///< planned path (the viewpoints when it has none): x, y, z
+  Json traj = Json::array();  ///< flown trajectory, evenly thinned: x, y, z
+  Json vps = Json::array();   ///< viewpoints: x, y, z, yaw, pitch
+  size_t traj_points = 0;     ///< points in traj
+};
+
+// The planned path and viewpoints of `plan` and the trajectory of `run` (either may be null),
+// the trajectory thinned evenly to at most max_points, first and last kept.
+FlightArrays FlightOf(const Plan* plan, const Run* run, int max_points) {
+  FlightArrays f;
+  if (plan != nullptr) {
+    if (!plan->path.empty()) {
+      for (const Vec3& p : plan->path) AppendXyz(f.path, p);
+    } else {
+      for (const Viewpoint& v : plan->viewpoints) AppendXyz(f.path, v.p);
+    }
+    for (const Viewpoint& v : plan->viewpoints) {
+      AppendXyz(f.vps, v.p);
+      f.vps.push_back(Rad(v.yaw));
+      f.vps.push_back(Rad(v.pitch));
+    }
+  }
+  if (run != nullptr && !run->trajectory.empty()) {
+    const size_t n = run->trajectory.size();
+    const size_t keep = std::clamp<size_t>(max_points, 2, n);
+    for (size_t k = 0; k < keep; ++k) {
+      const size_t i = keep == 1 ? 0 : k * (n - 1) / (keep - 1);
+      AppendXyz(f.traj, run->trajectory[i].p);
+    }
+    f.traj_points = keep;
+  }
+  return f;
+}
+
 }  // namespace
 
 std::string JsonForScript(const nlohmann::ordered_json& j) {
@@ -112,25 +171,7 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
   d["title"] = options.title;
   d["input"] = run != nullptr ? "run" : plan != nullptr ? "plan" : "scene";
   d["three"] = std::string(viewer_assets::ThreeVersion());
-  d["wall_height"] = scene.wall_height;
-  const auto [lo, hi] = Bounds(solids.boundary());
-  d["bounds"] = {Mm(lo.x()), Mm(lo.y()), Mm(hi.x()), Mm(hi.y())};
-  d["boundary"] = Points(solids.boundary());
-  Json outlines = Json::array();
-  for (const SolidOutline& o : solids.outlines()) outlines.push_back(Points(o.polygon));
-  d["solids"] = outlines;
-  Json boxes = Json::array();
-  if (options.show_obstacles) {
-    for (const Box& b : scene.obstacles) {
-      boxes.push_back({Mm(b.min.x()), Mm(b.min.y()), Mm(b.min.z()), Mm(b.max.x()), Mm(b.max.y()),
-                       Mm(b.max.z())});
-    }
-  }
-  d["obstacles"] = boxes;
-  const Vec3 start = StartOf(scene);
-  d["start"] = {Mm(start.x()), Mm(start.y()), Mm(start.z())};
-  d["colours"] = Colours();
-
+  AddScene(scene, solids, options.show_obstacles, d);
   WallQuadOptions qo;
   qo.offset_m = options.face_offset_m;
   qo.targets_only = fc.targets_only;
@@ -138,33 +179,10 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
   const std::vector<WallQuad> columns = ColumnQuads(fc.map, qo);
   d["cell_quads"] = Quads(cells);
   d["column_quads"] = Quads(columns);
-
-  Json path = Json::array(), traj = Json::array(), vps = Json::array();
-  if (plan != nullptr) {
-    if (!plan->path.empty()) {
-      for (const Vec3& p : plan->path) AppendXyz(path, p);
-    } else {
-      for (const Viewpoint& v : plan->viewpoints) AppendXyz(path, v.p);
-    }
-    for (const Viewpoint& v : plan->viewpoints) {
-      AppendXyz(vps, v.p);
-      vps.push_back(Rad(v.yaw));
-      vps.push_back(Rad(v.pitch));
-    }
-  }
-  size_t traj_points = 0;
-  if (run != nullptr && !run->trajectory.empty()) {
-    const size_t n = run->trajectory.size();
-    const size_t keep = std::clamp<size_t>(options.max_trajectory_points, 2, n);
-    for (size_t k = 0; k < keep; ++k) {  // evenly thinned, first and last kept
-      const size_t i = keep == 1 ? 0 : k * (n - 1) / (keep - 1);
-      AppendXyz(traj, run->trajectory[i].p);
-    }
-    traj_points = keep;
-  }
-  d["path"] = path;
-  d["trajectory"] = traj;
-  d["viewpoints"] = vps;
+  const FlightArrays flight = FlightOf(plan, run, options.max_trajectory_points);
+  d["path"] = flight.path;
+  d["trajectory"] = flight.traj;
+  d["viewpoints"] = flight.vps;
   d["camera"] = {{"hfov_deg", eval.camera.hfov_deg}, {"vfov_deg", eval.camera.vfov_deg}};
   d["frustum_depth_m"] = options.frustum_depth_m;
   d["metrics"] = fc.notes;
@@ -173,10 +191,10 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
                  {"cell_quads", cells.size()},
                  {"column_quads", columns.size()},
                  {"solids", solids.outlines().size()},
-                 {"obstacles", boxes.size()},
-                 {"path_points", path.size() / 3},
-                 {"trajectory_points", traj_points},
-                 {"viewpoints", vps.size() / 5}};
+                 {"obstacles", d.at("obstacles").size()},
+                 {"path_points", flight.path.size() / 3},
+                 {"trajectory_points", flight.traj_points},
+                 {"viewpoints", flight.vps.size() / 5}};
   return d;
 }
 
