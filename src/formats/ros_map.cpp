@@ -47,6 +47,138 @@ double Round1mm(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }
 
 Vec2 Round1mm(const Vec2& p) { return {Round1mm(p.x()), Round1mm(p.y())}; }
 
+// Largest raw-mode pixel value that is an occupancy (raw pixels are occupancy in percent;
+// larger values are unknown, hence solid).
+constexpr int kRawMaxOccupancy = 100;
+// Longest image name quoted in a message, characters.
+constexpr size_t kMaxQuotedName = 4096;
+
+// The map image read as 8-bit pixels (`name`: the image as the YAML names it, escaped).
+// Existence and size checks come first so that OpenCV never sees a huge file.
+cv::Mat ReadImage8(const std::string& path, const std::string& name, const std::string& yaml_path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    if (fs::is_directory(path, ec)) {
+      throw InputError(fmt::format("{}: image: {} is a directory, not a file", yaml_path, name));
+    }
+    throw InputError(fmt::format("{}: image: no such file {}", yaml_path, name));
+  }
+  if (fs::file_size(path, ec) > kMaxInputBytes) {
+    throw InputError(
+        fmt::format("{}: image file is larger than the {} MB limit", name, kMaxInputBytes >> 20));
+  }
+  cv::Mat img = ReadMapImage(path, name);
+  if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
+  if (img.depth() != CV_8U) {
+    throw InputError(fmt::format("{}: unsupported pixel type (8 or 16 bit expected)", name));
+  }
+  return img;
+}
+
+// Free cells (255) of the image: occupancy below free_thresh, as map_server classifies them;
+// a pixel not fully opaque is unknown, hence solid.
+cv::Mat FreeMask(const cv::Mat& img, const RosMapInfo& info) {
+  const int ch = img.channels();
+  const bool alpha = ch == 2 || ch == 4;
+  const int colours = alpha ? ch - 1 : ch;
+  cv::Mat free(img.rows, img.cols, CV_8U, cv::Scalar(0));
+  for (int r = 0; r < img.rows; ++r) {
+    const uint8_t* row = img.ptr<uint8_t>(r);
+    for (int c = 0; c < img.cols; ++c) {
+      const uint8_t* px = row + static_cast<size_t>(c) * ch;
+      bool is_free = false;
+      if (info.mode == "raw") {
+        is_free = px[0] <= kRawMaxOccupancy && px[0] / 100.0 < info.free_thresh;
+      } else if (!alpha || px[ch - 1] == 255) {
+        double shade = 0;
+        for (int k = 0; k < colours; ++k) shade += px[k];
+        shade /= 255.0 * colours;
+        const double occ = info.negate ? shade : 1.0 - shade;
+        is_free = occ < info.free_thresh;
+      }
+      free.at<uint8_t>(r, c) = is_free ? 255 : 0;
+    }
+  }
+  return free;
+}
+
+// Pixel centres (column, row) <-> map frame.
+class MapFrame {
+ public:
+  MapFrame(const RosMapInfo& info, int rows)
+      : res_(info.resolution),
+        cy_(std::cos(info.origin.z())),
+        sy_(std::sin(info.origin.z())),
+        o_(info.origin.x(), info.origin.y()),
+        H_(rows) {}
+
+  // Map-frame position (m) of a pixel position.
+  Vec2 ToWorld(const Vec2& px) const {
+    const Vec2 l((px.x() + 0.5) * res_, (H_ - px.y() - 0.5) * res_);
+    return Vec2(o_.x() + cy_ * l.x() - sy_ * l.y(), o_.y() + sy_ * l.x() + cy_ * l.y());
+  }
+  // The pixel holding a map-frame position (m).
+  cv::Point PixelOf(const Vec2& xy) const {
+    const Vec2 d = xy - o_;
+    const Vec2 l(cy_ * d.x() + sy_ * d.y(), -sy_ * d.x() + cy_ * d.y());
+    return cv::Point(static_cast<int>(std::floor(l.x() / res_)),
+                     H_ - 1 - static_cast<int>(std::floor(l.y() / res_)));
+  }
+
+ private:
+  double res_, cy_, sy_;
+  Vec2 o_;
+  int H_;
+};
+
+// The free region holding the start (or the largest), traced with the import's metric
+// cleaning options turned into pixels; its errors become InputErrors naming the start.
+RasterRegion TraceRegion(const cv::Mat& free, const MapFrame& frame, double res,
+                         const RosMapImportOptions& options, const std::string& yaml_path) {
+  std::optional<cv::Point> seed;
+  if (options.start_xy) seed = frame.PixelOf(*options.start_xy);
+  RasterOutlineOptions ro;
+  ro.simplify_tolerance_px = options.simplify_tolerance_m / res;
+  ro.min_blob_area_px = static_cast<int>(std::ceil(options.min_blob_area_m2 / (res * res)));
+  ro.min_passage_px = static_cast<int>(std::lround(options.min_passage_m / res));
+  try {
+    return TraceFreeRegion(free, seed, ro);
+  } catch (const std::runtime_error& e) {
+    const std::string where =
+        options.start_xy
+            ? fmt::format("start ({:g}, {:g})", options.start_xy->x(), options.start_xy->y())
+            : std::string("image");
+    throw InputError(fmt::format("{}: {}: {}", yaml_path, where, e.what()));
+  }
+}
+
+// The scene of a traced region: its outline the boundary, its holes closed footprint walls,
+// the start given or at the region's deepest pixel; coordinates rounded to 1 mm.
+Scene SceneOf(const RasterRegion& region, const MapFrame& frame,
+              const RosMapImportOptions& options) {
+  const auto to_scene = [&](const Polyline2& px) {
+    Polyline2 out;
+    for (const Vec2& p : px) out.push_back(Round1mm(frame.ToWorld(p)));
+    return DedupPoints(out, true);
+  };
+  Scene scene;
+  scene.wall_height = options.wall_height;
+  scene.boundary = to_scene(region.outer);
+  for (const Polyline2& h : region.holes) {
+    Wall w;
+    w.points = to_scene(h);
+    w.closed = true;
+    w.kind = "footprint";
+    scene.walls.push_back(std::move(w));
+  }
+  const double z = options.start_z.value_or(std::min(1.0, 0.5 * options.wall_height));
+  const Vec2 s = options.start_xy ? *options.start_xy
+                                  : frame.ToWorld(Vec2(region.deepest.x, region.deepest.y));
+  scene.start = Vec3(Round1mm(s.x()), Round1mm(s.y()), Round1mm(z));
+  scene.has_start = true;
+  return scene;
+}
+
 }  // namespace
 
 RosMapInfo ParseRosMapYaml(const std::string& text, const std::string& file) {
@@ -129,97 +261,13 @@ RosMapInfo ParseRosMapYaml(const std::string& text, const std::string& file) {
 Scene ImportRosMap(const std::string& yaml_path, const RosMapImportOptions& options,
                    RosMapImportReport* report) {
   const RosMapInfo info = ParseRosMapYaml(ReadFileText(yaml_path), yaml_path);
-  // The image: existence and size checks first so that OpenCV never sees a huge file.
   // The image named as the YAML names it, escaped for a one-line message.
-  const std::string image = Printable(info.image, 4096);
-  std::error_code ec;
-  if (!fs::is_regular_file(info.image, ec)) {
-    if (fs::is_directory(info.image, ec)) {
-      throw InputError(fmt::format("{}: image: {} is a directory, not a file", yaml_path, image));
-    }
-    throw InputError(fmt::format("{}: image: no such file {}", yaml_path, image));
-  }
-  if (fs::file_size(info.image, ec) > kMaxInputBytes) {
-    throw InputError(
-        fmt::format("{}: image file is larger than the {} MB limit", image, kMaxInputBytes >> 20));
-  }
-  cv::Mat img = ReadMapImage(info.image, image);
-  if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
-  if (img.depth() != CV_8U) {
-    throw InputError(fmt::format("{}: unsupported pixel type (8 or 16 bit expected)", image));
-  }
-  // Free cells: occupancy below free_thresh, as map_server classifies them.
-  const int ch = img.channels();
-  const bool alpha = ch == 2 || ch == 4;
-  const int colours = alpha ? ch - 1 : ch;
-  cv::Mat free(img.rows, img.cols, CV_8U, cv::Scalar(0));
-  for (int r = 0; r < img.rows; ++r) {
-    const uint8_t* row = img.ptr<uint8_t>(r);
-    for (int c = 0; c < img.cols; ++c) {
-      const uint8_t* px = row + static_cast<size_t>(c) * ch;
-      bool is_free = false;
-      if (info.mode == "raw") {
-        is_free = px[0] <= 100 && px[0] / 100.0 < info.free_thresh;
-      } else if (!alpha || px[ch - 1] == 255) {
-        double shade = 0;
-        for (int k = 0; k < colours; ++k) shade += px[k];
-        shade /= 255.0 * colours;
-        const double occ = info.negate ? shade : 1.0 - shade;
-        is_free = occ < info.free_thresh;
-      }
-      free.at<uint8_t>(r, c) = is_free ? 255 : 0;
-    }
-  }
-  // Pixel centres (column, row) <-> map frame.
-  const double res = info.resolution, yaw = info.origin.z();
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
-  const Vec2 o(info.origin.x(), info.origin.y());
-  const int H = img.rows;
-  const auto to_world = [&](const Vec2& px) {
-    const Vec2 l((px.x() + 0.5) * res, (H - px.y() - 0.5) * res);
-    return Vec2(o.x() + cy * l.x() - sy * l.y(), o.y() + sy * l.x() + cy * l.y());
-  };
-  std::optional<cv::Point> seed;
-  if (options.start_xy) {
-    const Vec2 d = *options.start_xy - o;
-    const Vec2 l(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y());
-    seed = cv::Point(static_cast<int>(std::floor(l.x() / res)),
-                     H - 1 - static_cast<int>(std::floor(l.y() / res)));
-  }
-  RasterOutlineOptions ro;
-  ro.simplify_tolerance_px = options.simplify_tolerance_m / res;
-  ro.min_blob_area_px = static_cast<int>(std::ceil(options.min_blob_area_m2 / (res * res)));
-  ro.min_passage_px = static_cast<int>(std::lround(options.min_passage_m / res));
-  RasterRegion region;
-  try {
-    region = TraceFreeRegion(free, seed, ro);
-  } catch (const std::runtime_error& e) {
-    const std::string where =
-        options.start_xy
-            ? fmt::format("start ({:g}, {:g})", options.start_xy->x(), options.start_xy->y())
-            : std::string("image");
-    throw InputError(fmt::format("{}: {}: {}", yaml_path, where, e.what()));
-  }
-  const auto to_scene = [&](const Polyline2& px) {
-    Polyline2 out;
-    for (const Vec2& p : px) out.push_back(Round1mm(to_world(p)));
-    return DedupPoints(out, true);
-  };
-  Scene scene;
-  scene.wall_height = options.wall_height;
-  scene.boundary = to_scene(region.outer);
-  for (const Polyline2& h : region.holes) {
-    Wall w;
-    w.points = to_scene(h);
-    w.closed = true;
-    w.kind = "footprint";
-    scene.walls.push_back(std::move(w));
-  }
-  const double z = options.start_z.value_or(std::min(1.0, 0.5 * options.wall_height));
-  const Vec2 s =
-      options.start_xy ? *options.start_xy : to_world(Vec2(region.deepest.x, region.deepest.y));
-  scene.start = Vec3(Round1mm(s.x()), Round1mm(s.y()), Round1mm(z));
-  scene.has_start = true;
+  const std::string image = Printable(info.image, kMaxQuotedName);
+  const cv::Mat img = ReadImage8(info.image, image, yaml_path);
+  const cv::Mat free = FreeMask(img, info);
+  const MapFrame frame(info, img.rows);
+  const RasterRegion region = TraceRegion(free, frame, info.resolution, options, yaml_path);
+  Scene scene = SceneOf(region, frame, options);
   try {
     ValidateScene(scene);
   } catch (const SceneError& e) {
