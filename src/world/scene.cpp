@@ -61,9 +61,8 @@ void CheckAllCoordinates(const Scene& scene, double limit) {
   if (scene.has_start) CheckCoordinates(scene.start, "start", limit);
 }
 
-}  // namespace
-
-void ValidateScene(const Scene& scene, const SceneLimits& limits) {
+// Throws unless 0 < wall_height <= the limit.
+void CheckWallHeight(const Scene& scene, const SceneLimits& limits) {
   if (!(scene.wall_height > 0)) {
     throw SceneError("wall_height", fmt::format("must be positive, got {}", scene.wall_height));
   }
@@ -71,8 +70,10 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     throw SceneError("wall_height", fmt::format("{:g} m exceeds the limit of {:g} m",
                                                 scene.wall_height, limits.max_wall_height_m));
   }
-  CheckAllCoordinates(scene, limits.max_abs_coord_m);
-  // The size limits first: the checks below are not all linear in the number of points.
+}
+
+// Throws when the points, the wall length or the obstacles exceed their limits.
+void CheckSizes(const Scene& scene, const SceneLimits& limits) {
   double total_length = PolylineLength(scene.boundary, true);
   size_t total_points = scene.boundary.size();
   for (const Wall& wall : scene.walls) {
@@ -91,6 +92,10 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     throw SceneError("obstacles", fmt::format("{} obstacles exceed the limit of {}",
                                               scene.obstacles.size(), limits.max_obstacles));
   }
+}
+
+// Throws unless the boundary is a valid polygon within the extent limit.
+void CheckBoundary(const Scene& scene, const SceneLimits& limits) {
   CheckPolygon(scene.boundary, "boundary");
   const auto [lo, hi] = Bounds(scene.boundary);
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
@@ -98,38 +103,41 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     throw SceneError("boundary", fmt::format("extent {:.1f} m exceeds the limit of {:.0f} m",
                                              extent, limits.max_extent_m));
   }
-  const PolygonIndex boundary(DedupPoints(scene.boundary, true));
+}
 
-  for (size_t w = 0; w < scene.walls.size(); ++w) {
-    const Wall& wall = scene.walls[w];
-    const std::string path = Idx("walls", w);
-    if (wall.closed) {
-      CheckPolygon(wall.points, path + ".points");
-    } else {
-      if (wall.thickness < 0) {
-        throw SceneError(path + ".thickness", fmt::format("negative thickness {}", wall.thickness));
-      }
-      if (wall.points.size() < 2) {
-        throw SceneError(path + ".points", fmt::format("an open wall needs at least 2 points, "
-                                                       "got {}",
-                                                       wall.points.size()));
-      }
-      const Polyline2 pts = DedupPoints(wall.points, false);
-      if (pts.size() < 2) throw SceneError(path + ".points", "zero-length wall");
+// Throws unless the wall at `path` is a valid closed polygon or open polyline whose points and
+// segment midpoints lie inside the boundary.
+void CheckWall(const Wall& wall, const std::string& path, const PolygonIndex& boundary) {
+  if (wall.closed) {
+    CheckPolygon(wall.points, path + ".points");
+  } else {
+    if (wall.thickness < 0) {
+      throw SceneError(path + ".thickness", fmt::format("negative thickness {}", wall.thickness));
     }
-    for (size_t i = 0; i < wall.points.size(); ++i) {
-      if (OutsideBoundary(wall.points[i], boundary)) {
-        throw SceneError(Idx(path + ".points", i), "outside the boundary");
-      }
+    if (wall.points.size() < 2) {
+      throw SceneError(path + ".points", fmt::format("an open wall needs at least 2 points, "
+                                                     "got {}",
+                                                     wall.points.size()));
     }
-    const int ne = EdgeCount(wall.points, wall.closed);
-    for (int i = 0; i < ne; ++i) {
-      const Vec2 mid = 0.5 * (wall.points[i] + wall.points[(i + 1) % wall.points.size()]);
-      if (OutsideBoundary(mid, boundary)) {
-        throw SceneError(Idx(path + ".points", i), "segment leaves the boundary");
-      }
+    const Polyline2 pts = DedupPoints(wall.points, false);
+    if (pts.size() < 2) throw SceneError(path + ".points", "zero-length wall");
+  }
+  for (size_t i = 0; i < wall.points.size(); ++i) {
+    if (OutsideBoundary(wall.points[i], boundary)) {
+      throw SceneError(Idx(path + ".points", i), "outside the boundary");
     }
   }
+  const int ne = EdgeCount(wall.points, wall.closed);
+  for (int i = 0; i < ne; ++i) {
+    const Vec2 mid = 0.5 * (wall.points[i] + wall.points[(i + 1) % wall.points.size()]);
+    if (OutsideBoundary(mid, boundary)) {
+      throw SceneError(Idx(path + ".points", i), "segment leaves the boundary");
+    }
+  }
+}
+
+// Throws for an obstacle whose min exceeds its max on an axis.
+void CheckObstacles(const Scene& scene) {
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     const Box& b = scene.obstacles[i];
     for (int k = 0; k < 3; ++k) {
@@ -139,19 +147,37 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
       }
     }
   }
-  if (scene.has_start) {
-    const Solids solids(scene);
-    const Vec2 s = Xy(scene.start);
-    if (solids.InsideSolid(s)) {
-      const int w = solids.WallContaining(s);
-      throw SceneError("start", w >= 0 ? fmt::format("not in free space (inside walls[{}])", w)
-                                       : std::string("not in free space (outside the boundary)"));
-    }
-    if (scene.start.z() < 0 || scene.start.z() > scene.wall_height) {
-      throw SceneError("start", fmt::format("z = {} is outside [0, wall_height = {}]",
-                                            scene.start.z(), scene.wall_height));
-    }
+}
+
+// Throws unless the scene's start is in free space and between floor and wall top.
+void CheckStart(const Scene& scene) {
+  const Solids solids(scene);
+  const Vec2 s = Xy(scene.start);
+  if (solids.InsideSolid(s)) {
+    const int w = solids.WallContaining(s);
+    throw SceneError("start", w >= 0 ? fmt::format("not in free space (inside walls[{}])", w)
+                                     : std::string("not in free space (outside the boundary)"));
   }
+  if (scene.start.z() < 0 || scene.start.z() > scene.wall_height) {
+    throw SceneError("start", fmt::format("z = {} is outside [0, wall_height = {}]",
+                                          scene.start.z(), scene.wall_height));
+  }
+}
+
+}  // namespace
+
+void ValidateScene(const Scene& scene, const SceneLimits& limits) {
+  CheckWallHeight(scene, limits);
+  CheckAllCoordinates(scene, limits.max_abs_coord_m);
+  // The size limits first: the checks below are not all linear in the number of points.
+  CheckSizes(scene, limits);
+  CheckBoundary(scene, limits);
+  const PolygonIndex boundary(DedupPoints(scene.boundary, true));
+  for (size_t w = 0; w < scene.walls.size(); ++w) {
+    CheckWall(scene.walls[w], Idx("walls", w), boundary);
+  }
+  CheckObstacles(scene);
+  if (scene.has_start) CheckStart(scene);
 }
 
 Vec3 DefaultStart(const Scene& scene) {
