@@ -76,14 +76,117 @@ int ParseDimension(const std::string& value, TokenReader& at) {
   return n;
 }
 
+// What the reader has found so far.
+struct TsplibState {
+  TsplibProblem prob;
+  std::string format;  ///< EDGE_WEIGHT_FORMAT
+  bool have_coords = false, have_weights = false;
+};
+
+// A header line `key: value`: stores NAME, TYPE, DIMENSION and the edge weight type and
+// format, skips informative keywords, fails on anything else.
+void ReadHeader(const std::string& key, const std::string& value, TokenReader& at,
+                TsplibState* st) {
+  TsplibProblem& prob = st->prob;
+  if (key == "NAME") {
+    prob.name = value;
+  } else if (key == "TYPE") {
+    if (value != "TSP" && value != "ATSP") {
+      at.Fail("unsupported TYPE '" + value + "' (supported: TSP, ATSP)");
+    }
+    prob.type = value;
+  } else if (key == "DIMENSION") {
+    prob.dimension = ParseDimension(value, at);
+  } else if (key == "EDGE_WEIGHT_TYPE") {
+    if (value != "EUC_2D" && value != "EXPLICIT") {
+      at.Fail("unsupported EDGE_WEIGHT_TYPE '" + value + "' (supported: EUC_2D, EXPLICIT)");
+    }
+    prob.edge_weight_type = value;
+  } else if (key == "EDGE_WEIGHT_FORMAT") {
+    if (value != "FULL_MATRIX") {
+      at.Fail("unsupported EDGE_WEIGHT_FORMAT '" + value + "' (supported: FULL_MATRIX)");
+    }
+    st->format = value;
+  } else if (key == "COMMENT" || key == "NODE_COORD_TYPE" || key == "DISPLAY_DATA_TYPE") {
+    // informative only
+  } else {
+    at.Fail("unsupported TSPLIB keyword '" + key + "'");
+  }
+}
+
+// NODE_COORD_SECTION: n lines "id x y", each id once.
+void ReadNodeCoords(int n, TokenReader& tok, TsplibProblem* prob) {
+  prob->coords.assign(n, Eigen::Vector2d::Zero());
+  std::vector<char> seen(n, 0);
+  for (int k = 0; k < n; ++k) {
+    const double id = tok.Number("node id " + std::to_string(k + 1) + " of " + std::to_string(n));
+    if (id != std::floor(id) || id < 1 || id > n || seen[static_cast<int>(id) - 1]) {
+      tok.Fail("node id must be a new integer in 1.." + std::to_string(n));
+    }
+    const int v = static_cast<int>(id) - 1;
+    seen[v] = 1;
+    prob->coords[v].x() = tok.Number("x of node " + std::to_string(v + 1));
+    prob->coords[v].y() = tok.Number("y of node " + std::to_string(v + 1));
+  }
+}
+
+// EDGE_WEIGHT_SECTION in FULL_MATRIX format: n * n weights, row by row.
+void ReadWeights(int n, TokenReader& tok, TsplibProblem* prob) {
+  prob->weights.resize(static_cast<size_t>(n) * n);
+  for (size_t k = 0; k < prob->weights.size(); ++k) {
+    prob->weights[k] = tok.Number("weight " + std::to_string(k + 1) + " of " +
+                                  std::to_string(prob->weights.size()));
+  }
+}
+
+// Values per node in DISPLAY_DATA_SECTION: id, x, y.
+constexpr int kDisplayValuesPerNode = 3;
+
+// The data section `key` whose keyword is on line i; returns the line after its data.
+size_t ReadSection(const std::string& key, const std::vector<std::string>& lines, size_t i,
+                   const std::string& source, TokenReader& at, TsplibState* st) {
+  TsplibProblem& prob = st->prob;
+  if (prob.dimension < 1) at.Fail(key + " before DIMENSION");
+  const int n = prob.dimension;
+  TokenReader tok(lines, i + 1, source);
+  if (key == "NODE_COORD_SECTION") {
+    if (prob.edge_weight_type != "EUC_2D") {
+      at.Fail("NODE_COORD_SECTION needs EDGE_WEIGHT_TYPE EUC_2D");
+    }
+    ReadNodeCoords(n, tok, &prob);
+    st->have_coords = true;
+  } else if (key == "EDGE_WEIGHT_SECTION") {
+    if (prob.edge_weight_type != "EXPLICIT" || st->format != "FULL_MATRIX") {
+      at.Fail("EDGE_WEIGHT_SECTION needs EDGE_WEIGHT_TYPE EXPLICIT and FULL_MATRIX format");
+    }
+    ReadWeights(n, tok, &prob);
+    st->have_weights = true;
+  } else {
+    for (int k = 0; k < kDisplayValuesPerNode * n; ++k) tok.Number("display data");  // unused
+  }
+  return tok.NextLine();
+}
+
+// Fails, at the last line, when a required keyword or section is missing.
+void CheckComplete(const TsplibState& st, const std::vector<std::string>& lines,
+                   const std::string& source) {
+  const TsplibProblem& prob = st.prob;
+  TokenReader end(lines, lines.empty() ? 0 : lines.size() - 1, source);
+  if (prob.type.empty()) end.Fail("missing TYPE");
+  if (prob.dimension < 1) end.Fail("missing DIMENSION");
+  if (prob.edge_weight_type.empty()) end.Fail("missing EDGE_WEIGHT_TYPE");
+  if (prob.edge_weight_type == "EUC_2D" && !st.have_coords) end.Fail("missing NODE_COORD_SECTION");
+  if (prob.edge_weight_type == "EXPLICIT" && !st.have_weights) {
+    end.Fail("missing EDGE_WEIGHT_SECTION");
+  }
+}
+
 }  // namespace
 
 TsplibProblem ParseTsplib(std::istream& in, const std::string& source) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  TsplibProblem prob;
-  std::string format;
-  bool have_coords = false, have_weights = false;
+  TsplibState st;
   size_t i = 0;
   while (i < lines.size()) {
     const std::string line = Trim(lines[i]);
@@ -96,80 +199,17 @@ TsplibProblem ParseTsplib(std::istream& in, const std::string& source) {
     const std::string key = Trim(line.substr(0, colon));
     const std::string value = colon == std::string::npos ? "" : Trim(line.substr(colon + 1));
     if (key == "EOF") break;
-    if (key == "NAME") {
-      prob.name = value;
-    } else if (key == "TYPE") {
-      if (value != "TSP" && value != "ATSP") {
-        at.Fail("unsupported TYPE '" + value + "' (supported: TSP, ATSP)");
-      }
-      prob.type = value;
-    } else if (key == "DIMENSION") {
-      prob.dimension = ParseDimension(value, at);
-    } else if (key == "EDGE_WEIGHT_TYPE") {
-      if (value != "EUC_2D" && value != "EXPLICIT") {
-        at.Fail("unsupported EDGE_WEIGHT_TYPE '" + value + "' (supported: EUC_2D, EXPLICIT)");
-      }
-      prob.edge_weight_type = value;
-    } else if (key == "EDGE_WEIGHT_FORMAT") {
-      if (value != "FULL_MATRIX") {
-        at.Fail("unsupported EDGE_WEIGHT_FORMAT '" + value + "' (supported: FULL_MATRIX)");
-      }
-      format = value;
-    } else if (key == "NODE_COORD_SECTION" || key == "EDGE_WEIGHT_SECTION" ||
-               key == "DISPLAY_DATA_SECTION") {
-      if (prob.dimension < 1) at.Fail(key + " before DIMENSION");
-      const int n = prob.dimension;
-      TokenReader tok(lines, i + 1, source);
-      if (key == "NODE_COORD_SECTION") {
-        if (prob.edge_weight_type != "EUC_2D") {
-          at.Fail("NODE_COORD_SECTION needs EDGE_WEIGHT_TYPE EUC_2D");
-        }
-        prob.coords.assign(n, Eigen::Vector2d::Zero());
-        std::vector<char> seen(n, 0);
-        for (int k = 0; k < n; ++k) {
-          const double id =
-              tok.Number("node id " + std::to_string(k + 1) + " of " + std::to_string(n));
-          if (id != std::floor(id) || id < 1 || id > n || seen[static_cast<int>(id) - 1]) {
-            tok.Fail("node id must be a new integer in 1.." + std::to_string(n));
-          }
-          const int v = static_cast<int>(id) - 1;
-          seen[v] = 1;
-          prob.coords[v].x() = tok.Number("x of node " + std::to_string(v + 1));
-          prob.coords[v].y() = tok.Number("y of node " + std::to_string(v + 1));
-        }
-        have_coords = true;
-      } else if (key == "EDGE_WEIGHT_SECTION") {
-        if (prob.edge_weight_type != "EXPLICIT" || format != "FULL_MATRIX") {
-          at.Fail("EDGE_WEIGHT_SECTION needs EDGE_WEIGHT_TYPE EXPLICIT and FULL_MATRIX format");
-        }
-        prob.weights.resize(static_cast<size_t>(n) * n);
-        for (size_t k = 0; k < prob.weights.size(); ++k) {
-          prob.weights[k] = tok.Number("weight " + std::to_string(k + 1) + " of " +
-                                       std::to_string(prob.weights.size()));
-        }
-        have_weights = true;
-      } else {
-        for (int k = 0; k < 3 * n; ++k) tok.Number("display data");  // not needed
-      }
-      i = tok.NextLine();
+    if (key == "NODE_COORD_SECTION" || key == "EDGE_WEIGHT_SECTION" ||
+        key == "DISPLAY_DATA_SECTION") {
+      i = ReadSection(key, lines, i, source, at, &st);
       continue;
-    } else if (key == "COMMENT" || key == "NODE_COORD_TYPE" || key == "DISPLAY_DATA_TYPE") {
-      // informative only
-    } else {
-      at.Fail("unsupported TSPLIB keyword '" + key + "'");
     }
+    ReadHeader(key, value, at, &st);
     ++i;
   }
-  TokenReader end(lines, lines.empty() ? 0 : lines.size() - 1, source);
-  if (prob.type.empty()) end.Fail("missing TYPE");
-  if (prob.dimension < 1) end.Fail("missing DIMENSION");
-  if (prob.edge_weight_type.empty()) end.Fail("missing EDGE_WEIGHT_TYPE");
-  if (prob.edge_weight_type == "EUC_2D" && !have_coords) end.Fail("missing NODE_COORD_SECTION");
-  if (prob.edge_weight_type == "EXPLICIT" && !have_weights) {
-    end.Fail("missing EDGE_WEIGHT_SECTION");
-  }
-  if (prob.name.empty()) prob.name = std::filesystem::path(source).stem().string();
-  return prob;
+  CheckComplete(st, lines, source);
+  if (st.prob.name.empty()) st.prob.name = std::filesystem::path(source).stem().string();
+  return st.prob;
 }
 
 TsplibProblem ReadTsplib(const std::string& path) {
