@@ -53,7 +53,7 @@ Json PlanOptionsToJson(const GlobalPlanOptions& o) {
   Json k = CommonOptionsToJson(o.common);
   k["asip"] = AsipOptionsToJson(o.asip);
   k["flat"] = AsipOptionsToJson(o.asip);
-  k["fc-style"] = FcStyleOptionsToJson(o.fc);
+  k["fc-style"] = FcStyleOptionsToJson(o.fc, o.common.uav);
   k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
   return k;
 }
@@ -73,9 +73,8 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
     }
     Read(j, "", "cell_size_m", 0.01, 1.0, &o.common.cell_size_m);
     const Json& uav = Section(j, "", "uav");
-    Read(uav, "uav", "radius_m", 0.01, 5.0, &o.common.travel.uav_radius_m);
+    Read(uav, "uav", "radius_m", 0.01, 5.0, &o.common.uav.radius_m);
     Read(uav, "uav", "margin_m", 0.0, 5.0, &o.common.travel.margin_m);
-    o.asip.viewpoints.uav_radius_m = o.common.travel.uav_radius_m;
     const Json& travel = Section(j, "", "travel");
     Read(travel, "travel", "grid_m", 0.02, 10.0, &o.common.travel.grid_m);
     Read(travel, "travel", "merge_nodes_m", 0.0, 10.0, &o.common.travel.merge_nodes_m);
@@ -111,8 +110,9 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
     }
     const Json& fc = Section(j, "", "fc-style");
     ReadBaseline(fc, "fc-style", &o.fc);
-    Read(fc, "fc-style", "v_max", 1e-3, 100.0, &o.fc.v_max);
-    Read(fc, "fc-style", "yaw_rate_max", 1e-3, 100.0, &o.fc.yaw_rate_max);
+    // The UAV's limits, recorded with the one method whose cost uses them.
+    Read(fc, "fc-style", "v_max", 1e-3, 100.0, &o.common.uav.v_max_m_s);
+    Read(fc, "fc-style", "yaw_rate_max", 1e-3, 100.0, &o.common.uav.yaw_rate_max_rad_s);
     ReadBaseline(Section(j, "", "hcpp-style"), "hcpp-style", &o.hcpp);
     return o;
   } catch (const JsonPathError& e) {

@@ -48,7 +48,7 @@ EvalOptions EvalOptionsFromSettings(const nlohmann::ordered_json& settings,
   if (o.cell_size_m < 0.01) throw std::runtime_error("settings.cell_size_m: below 0.01 m");
   o.camera_rate_hz = PositiveField(settings, "camera_rate_hz", o.camera_rate_hz, "settings.");
   if (settings.contains("uav") && settings.at("uav").is_object()) {
-    o.uav_radius_m = PositiveField(settings.at("uav"), "radius_m", o.uav_radius_m, "settings.uav.");
+    o.uav.radius_m = PositiveField(settings.at("uav"), "radius_m", o.uav.radius_m, "settings.uav.");
   }
   return o;
 }
@@ -146,7 +146,7 @@ RunMetrics EvaluateRun(const Scene& scene, const Run& run, const EvalOptions& op
     if (p.z() < 0 || p.z() > scene.wall_height) c = 0.0;
     for (const Box& b : scene.obstacles) c = std::min(c, BoxDistance(p, b));
     rm.min_clearance_m = std::min(rm.min_clearance_m, c);
-    const bool contact = c < options.uav_radius_m;
+    const bool contact = c < options.uav.radius_m;
     if (contact && !in_contact) ++rm.collisions;
     in_contact = contact;
   }

@@ -9,6 +9,7 @@
 #include "world/plan.h"
 #include "world/scene.h"
 #include "world/target_surface.h"
+#include "world/uav.h"
 
 namespace asip {
 
@@ -16,7 +17,7 @@ struct EvalOptions {
   CameraModel camera;            ///< camera model (SPEC section 6 defaults)
   double cell_size_m = 0.1;      ///< side of the square target cells, m
   double camera_rate_hz = 10.0;  ///< rate at which a run's camera poses are sampled, Hz
-  double uav_radius_m = 0.3;     ///< clearance below which a run sample is a collision, m
+  UavLimits uav;                 ///< the UAV: a run sample nearer than its radius is a collision
 };
 
 /// Options as recorded in a plan's or run's settings (settings.camera, settings.cell_size_m,
@@ -53,7 +54,7 @@ struct RunMetrics {
   double mean_abs_dyaw_rad = 0.0;  ///< yaw held at each visit (0 when no visits)
   int n_visits = 0;
   double min_clearance_m = 0.0;            ///< to true walls and obstacles over all samples
-  int collisions = 0;                      ///< entries into clearance < uav_radius_m
+  int collisions = 0;                      ///< entries into clearance < the UAV radius
   double occluded_region_coverage = -1.0;  ///< -1 when the run has no plan or no such region
   int unreachable_viewpoints = 0;          ///< as reported by the run (not recomputable)
   double wall_time_s = 0.0;                ///< as reported by the run

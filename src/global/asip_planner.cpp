@@ -41,7 +41,7 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
                                 const AsipOptions& o, std::vector<uint32_t>* count) {
   const TargetSurface& ts = ctx.surface();
   const int rows = ts.rows();
-  const double clearance = o.viewpoints.uav_radius_m + o.viewpoints.margin_m;
+  const double clearance = ctx.options().uav.radius_m + o.viewpoints.margin_m;
   const double z_lo = std::min(o.viewpoints.min_z_m, 0.5 * ts.wall_height);
   const double z_hi = std::max(z_lo, ts.wall_height - o.viewpoints.ceiling_margin_m);
   std::vector<Candidate> pool;
@@ -173,7 +173,7 @@ std::vector<int> ReorderCluster(int entry, const std::vector<int>& members,
 std::vector<UnreachableViewpoint> CutOff(const PlanningContext& ctx,
                                          std::vector<SegmentViewpoint>* dropped,
                                          const ViewpointOptions& o) {
-  const double clearance = o.uav_radius_m + o.margin_m;
+  const double clearance = ctx.options().uav.radius_m + o.margin_m;
   std::vector<UnreachableViewpoint> out;
   std::vector<SegmentViewpoint> kept;
   for (const SegmentViewpoint& sv : *dropped) {
@@ -209,7 +209,7 @@ std::vector<Candidate> PatternViewpoints(const PlanningContext& ctx,
                                          const std::vector<SurfaceSegment>& segs,
                                          const AsipOptions& o, ViewpointSet* pattern,
                                          std::vector<UnreachableViewpoint>* cut_off) {
-  const double clearance = o.viewpoints.uav_radius_m + o.viewpoints.margin_m;
+  const double clearance = ctx.options().uav.radius_m + o.viewpoints.margin_m;
   const PositionCheck usable = [&](const Vec2& xy) { return ctx.Usable(xy, clearance); };
   *pattern = GenerateViewpoints(segs, usable, ctx.surface().wall_height, ctx.options().camera,
                                 o.viewpoints);

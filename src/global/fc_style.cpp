@@ -21,14 +21,14 @@
 
 namespace asip {
 
-nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o) {
+nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o, const UavLimits& uav) {
   return {{"subspaces", SubspaceOptionsToJson(o.subspaces)},
           {"candidates", SurfaceCandidateOptionsToJson(o.candidates)},
           {"cover", GreedyCoverOptionsToJson(o.cover)},
           {"prune_redundant", o.prune_redundant},
           {"prune_max_unique_m2", o.prune_max_unique_m2},
-          {"v_max", o.v_max},
-          {"yaw_rate_max", o.yaw_rate_max},
+          {"v_max", uav.v_max_m_s},
+          {"yaw_rate_max", uav.yaw_rate_max_rad_s},
           {"tour", SubspaceTourOptionsToJson(o.tour)}};
 }
 
@@ -56,22 +56,24 @@ Plan PlanFcStyle(const PlanningContext& ctx, const FcStyleOptions& o, double t0_
   // alone from the start and to the sub-space centres, which have no yaw.
   const int nv = static_cast<int>(vps.p.size());
   const size_t n = static_cast<size_t>(1 + nv + subspaces.count());
+  const UavLimits& uav = ctx.options().uav;
   std::vector<double> cost = vps.travel;
   for (size_t a = 0; a < n; ++a) {
     for (size_t b = 0; b < n; ++b) {
       double& c = cost[a * n + b];
-      c /= o.v_max;
+      c /= uav.v_max_m_s;
       const bool both =
           a >= 1 && b >= 1 && a <= static_cast<size_t>(nv) && b <= static_cast<size_t>(nv);
       if (both)
-        c = std::max(c, std::abs(WrapAngle(vps.yaw[b - 1] - vps.yaw[a - 1])) / o.yaw_rate_max);
+        c = std::max(c,
+                     std::abs(WrapAngle(vps.yaw[b - 1] - vps.yaw[a - 1])) / uav.yaw_rate_max_rad_s);
     }
   }
   const SubspaceTour tour = SequenceBySubspace(cost, vps.subspace, subspaces.count(), o.tour);
   AppendTour(tour, vps, &draft);
 
   draft.method = "fc-style";
-  draft.settings[draft.method] = FcStyleOptionsToJson(o);
+  draft.settings[draft.method] = FcStyleOptionsToJson(o, uav);
   draft.extra_metrics["n_subspaces"] = subspaces.count();
   draft.extra_metrics["visited_subspaces"] = static_cast<int>(tour.subspaces.size());
   draft.extra_metrics["candidates"] = static_cast<int>(candidates.size());

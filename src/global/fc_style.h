@@ -15,16 +15,17 @@ struct FcStyleOptions {
   GreedyCoverOptions cover;            ///< greedy pruning by coverage
   bool prune_redundant = true;         ///< drop picks made redundant by later ones
   double prune_max_unique_m2 = 0.0;    ///< a pick seeing at most this alone is dropped, m^2
-  double v_max = 1.0;                  ///< speed in the ATSP time cost (SPEC 6), m/s
-  double yaw_rate_max = 0.8;           ///< yaw rate in the ATSP time cost (SPEC 6), rad/s
   SubspaceTourOptions tour;            ///< centre order and per-sub-space ATSP
 };
 
-nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o);
+/// The method's settings, with the UAV's speed and yaw rate of its time cost (`v_max`,
+/// `yaw_rate_max`) among them.
+nlohmann::ordered_json FcStyleOptionsToJson(const FcStyleOptions& o, const UavLimits& uav);
 
 /// Plans with the fc-style method: candidates from SurfaceCandidates, greedy set cover over all
 /// of them, each pick assigned to the sub-space holding it, then SequenceBySubspace with
-/// cost max(travel length / v_max, |dyaw| / yaw_rate_max) in seconds. Viewpoint `segment` =
+/// cost max(travel length / v_max, |dyaw| / yaw_rate_max) in seconds, with the context's UAV
+/// limits. Viewpoint `segment` =
 /// sub-space, `cluster` = sub-space visiting rank. `t0_s` (SteadySeconds()) is when planning
 /// began.
 Plan PlanFcStyle(const PlanningContext& context, const FcStyleOptions& options, double t0_s);

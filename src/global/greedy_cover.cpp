@@ -58,7 +58,7 @@ std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
                                               const SurfaceCandidateOptions& o, bool cut_off) {
   const TargetSurface& ts = ctx.surface();
   const FreeGrid& grid = ctx.travel().grid();
-  const double clearance = ctx.options().travel.uav_radius_m + o.margin_m;
+  const double clearance = ctx.options().uav.radius_m + o.margin_m;
   const int region = grid.ComponentOf(Xy(ctx.start()));
   std::vector<CoverCandidate> out;
   if (cut_off && region < 0) return out;  // none: the others then keep every region
@@ -105,7 +105,7 @@ void ListCutOff(const PlanningContext& ctx, const SurfaceCandidateOptions& o,
   for (const CoverCandidate& c : cut) sets.push_back(c.seen);
   std::vector<int> pool(cut.size());
   std::iota(pool.begin(), pool.end(), 0);
-  const double clearance = ctx.options().travel.uav_radius_m + o.margin_m;
+  const double clearance = ctx.options().uav.radius_m + o.margin_m;
   for (int i : GreedySetCover(sets, pool, CellAreas(ctx.surface()), &covered, cover)) {
     draft->unreachable.push_back({cut[i].p, cut[i].yaw, ctx.WhyUnusable(Xy(cut[i].p), clearance)});
   }

@@ -33,7 +33,7 @@ struct CoverCandidate {
 /// evenly spaced columns. For each sample, distance d and height z, the candidate stands d
 /// along the sample's normal at height z, facing the sample (plus each yaw offset); with
 /// mean_direction_yaw, it then turns to the area-weighted mean direction of the cells it sees.
-/// Kept only when it keeps uav_radius + margin_m from every solid, its travel raster cell is
+/// Kept only when it keeps the UAV radius + margin_m from every solid, its travel raster cell is
 /// free and in the start's region, and it sees at least one cell. With `cut_off`, instead the
 /// ones that would be kept but for lying in another region (a closed room, a blocked corridor).
 std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& context,

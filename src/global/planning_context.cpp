@@ -14,7 +14,7 @@ PlanningContext::PlanningContext(const Scene& scene, const CommonPlanOptions& op
       surface_(BuildTargetSurface(scene, options.cell_size_m)),
       solids_(scene),
       occlusion_(BuildOcclusion(scene, WorldKind::kReference)),
-      travel_(scene, options.travel),
+      travel_(scene, options.uav.radius_m, options.travel),
       start_(StartOf(scene)) {
   visibility_ = std::make_unique<VisibilityEvaluator>(surface_, occlusion_, options.camera);
   start_region_ = travel_.grid().ComponentOf(Xy(start_));
@@ -56,7 +56,7 @@ double SteadySeconds() {
 nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o) {
   return {{"camera", CameraToJson(o.camera)},
           {"cell_size_m", o.cell_size_m},
-          {"uav", {{"radius_m", o.travel.uav_radius_m}, {"margin_m", o.travel.margin_m}}},
+          {"uav", {{"radius_m", o.uav.radius_m}, {"margin_m", o.travel.margin_m}}},
           {"travel", {{"grid_m", o.travel.grid_m}, {"merge_nodes_m", o.travel.merge_nodes_m}}}};
 }
 

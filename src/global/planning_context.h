@@ -12,6 +12,7 @@
 #include "world/occluders.h"
 #include "world/plan.h"
 #include "world/solids.h"
+#include "world/uav.h"
 
 namespace asip {
 
@@ -19,7 +20,8 @@ namespace asip {
 struct CommonPlanOptions {
   CameraModel camera;        ///< inspection camera
   double cell_size_m = 0.1;  ///< side of the target cells used for coverage, m
-  TravelOptions travel;      ///< UAV radius and clearance of travel paths
+  UavLimits uav;             ///< the UAV: its radius keeps travel and viewpoints clear of walls
+  TravelOptions travel;      ///< clearance and raster of travel paths
 };
 
 class PlanningContext {

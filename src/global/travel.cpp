@@ -15,10 +15,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-FreeGridOptions GridOptions(const TravelOptions& o) {
+FreeGridOptions GridOptions(const TravelOptions& o, double uav_radius_m) {
   FreeGridOptions g;
   g.resolution_m = o.grid_m;
-  g.inflation_m = o.uav_radius_m;
+  g.inflation_m = uav_radius_m;
   return g;
 }
 
@@ -66,8 +66,8 @@ std::vector<Vec2> CornerCandidates(const Solids& solids, double offset) {
 
 }  // namespace
 
-TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
-    : options_(options), grid_(scene, GridOptions(options)) {
+TravelGraph::TravelGraph(const Scene& scene, double uav_radius_m, const TravelOptions& options)
+    : options_(options), grid_(scene, GridOptions(options, uav_radius_m)) {
   const Solids solids(scene);
   const double extent = std::max(grid_.nx(), grid_.ny()) * grid_.resolution();
   bounded_ = extent > options.exact_extent_m;
@@ -88,7 +88,7 @@ TravelGraph::TravelGraph(const Scene& scene, const TravelOptions& options)
   };
   // Far enough out that the node's grid cell is free (the grid is conservative by up to a
   // cell's half diagonal).
-  const double offset = options.uav_radius_m + options.margin_m + 0.75 * options.grid_m;
+  const double offset = uav_radius_m + options.margin_m + 0.75 * options.grid_m;
   for (const Vec2& c : CornerCandidates(solids, offset)) {
     if (!grid_.IsFree(c)) continue;
     bool near = false;

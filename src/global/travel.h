@@ -13,7 +13,6 @@
 namespace asip {
 
 struct TravelOptions {
-  double uav_radius_m = 0.3;    ///< body radius kept clear of every wall, m
   double margin_m = 0.1;        ///< extra clearance of corner nodes beyond the radius, m
   double grid_m = 0.1;          ///< resolution of the clearance raster, m
   double merge_nodes_m = 0.25;  ///< corner nodes closer than this are merged, m
@@ -42,7 +41,8 @@ struct TravelOptions {
 /// (corner nodes squeezed out of a narrow passage), the grid's A* path is used.
 class TravelGraph {
  public:
-  TravelGraph(const Scene& scene, const TravelOptions& options = {});
+  /// Travel for a UAV of body radius `uav_radius_m`, kept clear of every wall [m].
+  TravelGraph(const Scene& scene, double uav_radius_m, const TravelOptions& options = {});
 
   /// True when the straight segment keeps the UAV radius from every wall.
   bool Visible(const Vec2& a, const Vec2& b) const;

@@ -16,8 +16,8 @@ std::vector<double> Centres(double lo, double hi, int n) {
 
 }  // namespace
 
-PositionCheck ClearanceCheck(const Solids& solids, const ViewpointOptions& o) {
-  const double clearance = o.uav_radius_m + o.margin_m;
+PositionCheck ClearanceCheck(const Solids& solids, double uav_radius_m, const ViewpointOptions& o) {
+  const double clearance = uav_radius_m + o.margin_m;
   return [&solids, clearance](const Vec2& xy) {
     return !solids.InsideSolid(xy) && solids.Clearance(xy) >= clearance;
   };

@@ -21,7 +21,6 @@ struct ViewpointOptions {
   /// Rows must reach the lowest and highest cell centres, this far from floor and top, m
   /// (half the coverage cell size).
   double cell_margin_m = 0.05;
-  double uav_radius_m = 0.3;      ///< body radius, m
   double margin_m = 0.1;          ///< clearance beyond the radius a viewpoint keeps, m
   double min_z_m = 0.5;           ///< lowest flight height, m
   double ceiling_margin_m = 0.5;  ///< highest flight height below the wall top, m
@@ -59,6 +58,7 @@ ViewpointSet GenerateViewpoints(const std::vector<SurfaceSegment>& segments,
                                 const CameraModel& camera, const ViewpointOptions& options = {});
 
 /// The usual check: at least uav_radius_m + margin_m from every solid edge, outside solids.
-PositionCheck ClearanceCheck(const Solids& solids, const ViewpointOptions& options);
+PositionCheck ClearanceCheck(const Solids& solids, double uav_radius_m,
+                             const ViewpointOptions& options);
 
 }  // namespace asip

@@ -24,7 +24,7 @@ class Conformance : public ::testing::TestWithParam<std::string> {};
 TEST_P(Conformance, PlansAreCoveringCollisionFreeAndRecomputeTheSame) {
   const std::string method = GetParam();
   const GlobalPlanOptions options;
-  const double radius = options.common.travel.uav_radius_m;
+  const double radius = options.common.uav.radius_m;
   for (const Case c : {Case{1, 1}, Case{4, 1}, Case{5, 1}}) {
     GeneratorOptions g;
     g.config = c.config;

@@ -9,6 +9,7 @@
 #include "world/generator.h"
 #include "world/plan.h"
 #include "world/solids.h"
+#include "world/uav.h"
 
 namespace asip {
 namespace {
@@ -38,7 +39,7 @@ void ExpectClear(const Scene& s, const std::vector<Vec3>& path, double radius) {
 
 TEST(Travel, StraightWhenVisible) {
   const Scene s = SplitRoom();
-  const TravelGraph g(s);
+  const TravelGraph g(s, UavLimits{}.radius_m);
   EXPECT_TRUE(g.Visible({2, 2}, {2, 8}));
   EXPECT_DOUBLE_EQ(g.Distance({2, 2, 1}, {2, 8, 1}), 6.0);
   EXPECT_DOUBLE_EQ(g.Distance({2, 2, 1}, {2, 6, 4}), 5.0);  // 4 m across, 3 m up
@@ -47,7 +48,7 @@ TEST(Travel, StraightWhenVisible) {
 
 TEST(Travel, AroundTheWallNearTheGeodesic) {
   const Scene s = SplitRoom();
-  const TravelGraph g(s);
+  const TravelGraph g(s, UavLimits{}.radius_m);
   const Vec3 a(3, 3, 1), b(7, 3, 1);
   EXPECT_FALSE(g.Visible(Xy(a), Xy(b)));
   // The wall's top end is at (5, 7.0) plus 0.1 m; around it at the UAV radius the geodesic is
@@ -63,7 +64,7 @@ TEST(Travel, AroundTheWallNearTheGeodesic) {
 
 TEST(Travel, MatrixAgreesWithPairwiseDistances) {
   const Scene s = SplitRoom();
-  const TravelGraph g(s);
+  const TravelGraph g(s, UavLimits{}.radius_m);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.6, 9.4);
   std::vector<Vec3> pts;
@@ -83,7 +84,7 @@ TEST(Travel, ClosedOffRegionIsUnreachable) {
   Scene s;
   s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   s.walls.push_back({{{6, 0.05}, {6, 9.95}}, false, 0.2, ""});  // wall across the room
-  const TravelGraph g(s);
+  const TravelGraph g(s, UavLimits{}.radius_m);
   EXPECT_EQ(g.Distance({2, 5, 1}, {8, 5, 1}), std::numeric_limits<double>::infinity());
   EXPECT_TRUE(g.Path({2, 5, 1}, {8, 5, 1}).empty());
 }
@@ -97,8 +98,8 @@ TEST(Travel, RouteBudgetKeepsPathsClearAndDistancesConsistent) {
   const Scene s = GenerateScene(go);
   TravelOptions o;
   o.max_routes = 1;
-  const TravelGraph g(s, o);
-  const TravelGraph exact(s);
+  const TravelGraph g(s, UavLimits{}.radius_m, o);
+  const TravelGraph exact(s, UavLimits{}.radius_m);
   ASSERT_GT(g.num_nodes(), 64);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.6, 29.4);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "world/uav.h"
+
 namespace asip {
 namespace {
 
@@ -16,8 +18,8 @@ TEST(Viewpoints, HandComputedPatternOnAStraightWall) {
   const Solids solids(s);
   ViewpointOptions o;
   o.standoff_m = 2.0;  // overlap 0.2 along, 0.02 up
-  const ViewpointSet set =
-      GenerateViewpoints(segs, ClearanceCheck(solids, o), 3.0, CameraModel{}, o);
+  const ViewpointSet set = GenerateViewpoints(segs, ClearanceCheck(solids, UavLimits{}.radius_m, o),
+                                              3.0, CameraModel{}, o);
   // Along: 2 * 2 * tan(43.5 deg) * 0.8 = 3.04 m; the 10 m wall needs 4 columns (8 m: 3).
   // Up: 2 * 2 * tan(29 deg) * 0.98 = 2.17 m for the cell centres from 0.05 to 2.95 m (2.9 m):
   // 2 rows, at the centres of its halves, z = 0.775 and 2.225.
@@ -42,8 +44,8 @@ TEST(Viewpoints, OneRowCoversTheWallFromTheDefaultStandoff) {
   const auto segs = SegmentSurface(BuildTargetSurface(s, 0.1));
   const Solids solids(s);
   const ViewpointOptions o;  // 2.7 m: 2 * 2.7 * tan(29 deg) * 0.98 = 2.93 m >= 2.9 m
-  const ViewpointSet set =
-      GenerateViewpoints(segs, ClearanceCheck(solids, o), 3.0, CameraModel{}, o);
+  const ViewpointSet set = GenerateViewpoints(segs, ClearanceCheck(solids, UavLimits{}.radius_m, o),
+                                              3.0, CameraModel{}, o);
   // Along: 2 * 2.7 * tan(43.5 deg) * 0.8 = 4.10 m: 3 columns on 10 m, 2 on 8 m.
   EXPECT_EQ(set.viewpoints.size(), 3u + 3u + 2u + 2u);
   for (const auto& v : set.viewpoints) EXPECT_NEAR(v.p.z(), 1.5, 1e-9);
@@ -59,11 +61,11 @@ TEST(Viewpoints, NarrowPassageReducesTheStandoff) {
   const auto segs = SegmentSurface(ts);
   const Solids solids(s);
   ViewpointOptions o;
-  const ViewpointSet set =
-      GenerateViewpoints(segs, ClearanceCheck(solids, o), 3.0, CameraModel{}, o);
+  const ViewpointSet set = GenerateViewpoints(segs, ClearanceCheck(solids, UavLimits{}.radius_m, o),
+                                              3.0, CameraModel{}, o);
   EXPECT_GT(set.moved, 0);
   for (const auto& v : set.viewpoints) {
-    EXPECT_GE(solids.Clearance(Xy(v.p)), o.uav_radius_m + o.margin_m - 1e-9);
+    EXPECT_GE(solids.Clearance(Xy(v.p)), UavLimits{}.radius_m + o.margin_m - 1e-9);
   }
 }
 
