@@ -28,7 +28,7 @@ struct Setup {
 void BM_SimulatedFlight(benchmark::State& state) {
   static const Setup s;
   SimOptions o;
-  o.max_duration_s = static_cast<double>(state.range(0));
+  o.limits.max_duration_s = static_cast<double>(state.range(0));
   double sim_s = 0.0;
   for (auto _ : state) {
     const SimResult r = RunMission(s.scene, s.plan, o);

@@ -72,8 +72,7 @@ void WriteOcclusionFigures(const OcclusionBenchOptions& o, const OcclusionScenar
   const OcclusionSetup setup = BuildOcclusionSetup(o, s);
   for (ViewAdaptation mode : {ViewAdaptation::kNominal, ViewAdaptation::kYaw}) {
     SimOptions so = o.sim;
-    so.adapt = mode != ViewAdaptation::kNominal;
-    so.view_adaptation = ViewAdaptation::kYaw;  // whatever the config's mode
+    so.view.adaptation = mode;  // whatever the config's mode
     SimResult r = RunMission(setup.truth, setup.window, so);
     const RunMetrics m = FillRunMetrics(setup.truth, &r);
     const PlanOrRun input{r.run};

@@ -23,10 +23,8 @@ void AddSimulate(CLI::App& app) {
     std::string scene, plan, out, sim_config;
     bool no_adapt = false;
     bool quiet = false, no_timing = false;
-    double noise_m = 0.0;
-    uint64_t seed = 1;
-    std::string view = "yaw";
-    int max_viewpoints = -1, first_viewpoint = 0;
+    SimOptions flags;  // the flags' values; the library's defaults until given
+    std::string view = ToString(flags.view.adaptation);
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
@@ -41,16 +39,18 @@ void AddSimulate(CLI::App& app) {
                   "position up to 1 m where turning is not enough)")
       ->capture_default_str()
       ->check(CLI::IsMember({"nominal", "yaw", "yaw+position"}));
-  cmd->add_option("--first-viewpoint", a->first_viewpoint,
+  cmd->add_option("--first-viewpoint", a->flags.limits.first_viewpoint,
                   "Start at this viewpoint of the plan (its leg is searched on the live map)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-viewpoints", a->max_viewpoints,
+  cmd->add_option("--max-viewpoints", a->flags.limits.max_viewpoints,
                   "Fly only the first N viewpoints (default: all)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
-  cmd->add_option("--lidar-noise-m", a->noise_m, "Std of Gaussian LiDAR range noise [m]")
+  cmd->add_option("--lidar-noise-m", a->flags.sensors.lidar_noise_std_m,
+                  "Std of Gaussian LiDAR range noise [m]")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--seed", a->seed, "Seed of the range noise")->capture_default_str();
+  cmd->add_option("--seed", a->flags.sensors.noise_seed, "Seed of the range noise")
+      ->capture_default_str();
   cmd->add_flag("--no-timing", a->no_timing,
                 "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
@@ -59,15 +59,13 @@ void AddSimulate(CLI::App& app) {
     // The file's options, then the flags given on the command line.
     SimOptions so = LoadSimOptions(a->sim_config);
     const auto given = [cmd](const char* flag) { return cmd->count(flag) > 0; };
-    if (given("--view-adaptation")) {
-      so.view_adaptation = ParseViewAdaptation(a->view);
-      so.adapt = true;
-    }
-    if (a->no_adapt) so.adapt = false;
-    if (given("--max-viewpoints")) so.max_viewpoints = a->max_viewpoints;
-    if (given("--first-viewpoint")) so.first_viewpoint = a->first_viewpoint;
-    if (given("--lidar-noise-m")) so.lidar_noise_std_m = a->noise_m;
-    if (given("--seed")) so.noise_seed = a->seed;
+    const SimOptions& f = a->flags;
+    if (given("--view-adaptation")) so.view.adaptation = ParseViewAdaptation(a->view);
+    if (a->no_adapt) so.view.adaptation = ViewAdaptation::kNominal;
+    if (given("--max-viewpoints")) so.limits.max_viewpoints = f.limits.max_viewpoints;
+    if (given("--first-viewpoint")) so.limits.first_viewpoint = f.limits.first_viewpoint;
+    if (given("--lidar-noise-m")) so.sensors.lidar_noise_std_m = f.sensors.lidar_noise_std_m;
+    if (given("--seed")) so.sensors.noise_seed = f.sensors.noise_seed;
     const Plan plan =
         a->plan.empty() ? PlanScene(scene, "asip", GlobalPlanOptions{}) : LoadPlan(a->plan);
     std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints

@@ -50,23 +50,31 @@ void ReadView(const Json& j, ViewAdaptationOptions* o) {
   Read(v, "view", "look_speed_m_s", 1e-3, 100.0, &o->look_speed_m_s);
 }
 
-// `adapt` and the effective `view_adaptation` that SimOptionsToJson records.
-void ReadAdaptation(const Json& j, SimOptions* o) {
-  Read(j, "", "adapt", 0, 1, &o->adapt);
-  if (!j.contains("view_adaptation")) return;
+// The mode from the flat `adapt` key and `view_adaptation` (SimOptionsToJson records both):
+// adapt = false is kNominal and contradicts any other view_adaptation; adapt = true alone asks
+// for the base's mode, or the default one when the base holds the nominal yaw.
+void ReadAdaptation(const Json& j, ViewAdaptation* mode) {
+  bool adapt = *mode != ViewAdaptation::kNominal;
+  Read(j, "", "adapt", 0, 1, &adapt);
+  if (!j.contains("view_adaptation")) {
+    if (!adapt) {
+      *mode = ViewAdaptation::kNominal;
+    } else if (*mode == ViewAdaptation::kNominal) {
+      *mode = ViewAdaptationOptions{}.adaptation;
+    }
+    return;
+  }
   const std::string text = ReadString(j.at("view_adaptation"), "view_adaptation");
   try {
-    o->view_adaptation = ParseViewAdaptation(text);
+    *mode = ParseViewAdaptation(text);
   } catch (const std::invalid_argument&) {
     const std::string what = "'" + Printable(text) + "' is not one of nominal, yaw, yaw+position";
     throw JsonPathError("view_adaptation", what);
   }
-  if (o->view_adaptation == ViewAdaptation::kNominal) return;
-  if (j.contains("adapt") && !o->adapt) {
+  if (*mode != ViewAdaptation::kNominal && j.contains("adapt") && !adapt) {
     throw JsonPathError("view_adaptation",
                         fmt::format("'{}' contradicts adapt = false (no adaptation)", text));
   }
-  o->adapt = true;
 }
 
 // The live map through VoxelMapOptionsFromJson, whose messages "KEY: what" become paths below
@@ -106,51 +114,54 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     // Exactly the keys SimOptionsToJson writes: a typo must not silently do nothing.
     static const Json kKnown = SimOptionsToJson(SimOptions{});
     io_internal::RejectUnknownKeys(j, "", kKnown);
-    Read(j, "", "physics_hz", 1.0, 1e4, &o.physics_hz);
-    Read(j, "", "control_hz", 1e-3, 1e4, &o.control_hz);
-    Read(j, "", "lidar_hz", 1e-3, 1e4, &o.lidar_hz);
-    Read(j, "", "field_hz", 1e-3, 1e4, &o.field_hz);
-    Read(j, "", "record_hz", 1e-3, 1e4, &o.record_hz);
-    Read(j, "", "lidar_horizontal_beams", 1, 1e5, &o.lidar_horizontal_beams);
-    Read(j, "", "lidar_vertical_beams", 1, 1e4, &o.lidar_vertical_beams);
-    Read(j, "", "depth_hz", 0.0, 1e4, &o.depth_hz);
-    Read(j, "", "depth_width", 1, 1e4, &o.depth_width);
-    Read(j, "", "depth_height", 1, 1e4, &o.depth_height);
-    Read(j, "", "down_hz", 0.0, 1e4, &o.down_hz);
-    Read(j, "", "down_rays", 1, 1e3, &o.down_rays);
-    Read(j, "", "down_fov_deg", 0.1, 179.0, &o.down_fov_deg);
-    Read(j, "", "down_range_m", 0.01, 1e3, &o.down_range_m);
-    Read(j, "", "lidar_insert_range_m", -1.0, 1e4, &o.lidar_insert_range_m);
-    Read(j, "", "uav_radius_m", 0.01, 5.0, &o.uav_radius_m);
-    Read(j, "", "v_max", 1e-3, 100.0, &o.v_max);
-    Read(j, "", "a_max", 1e-3, 100.0, &o.a_max);
-    Read(j, "", "yaw_rate_max", 1e-3, 100.0, &o.yaw_rate_max);
-    Read(j, "", "reach_tolerance_m", 1e-3, 100.0, &o.reach_tolerance_m);
-    Read(j, "", "yaw_tolerance_rad", 1e-3, 3.15, &o.yaw_tolerance_rad);
-    Read(j, "", "replan_after_s", 1e-3, 1e6, &o.replan_after_s);
-    Read(j, "", "give_up_after_s", 1e-3, 1e6, &o.give_up_after_s);
-    Read(j, "", "max_duration_s", 1e-3, 1e7, &o.max_duration_s);
-    Read(j, "", "first_viewpoint", 0, 2e9, &o.first_viewpoint);
-    Read(j, "", "max_viewpoints", -2e9, 2e9, &o.max_viewpoints);  // < 0: all
-    Read(j, "", "max_wall_time_s", 0.0, 1e7, &o.max_wall_time_s);
-    Read(j, "", "lidar_noise_std_m", 0.0, 1.0, &o.lidar_noise_std_m);
-    Read(j, "", "noise_seed", 0, kMaxUint64, &o.noise_seed);
-    ReadAdaptation(j, &o);
+    SimSensorOptions& so = o.sensors;
+    SimControlOptions& c = o.control;
+    SimLimitOptions& l = o.limits;
+    Read(j, "", "physics_hz", 1.0, 1e4, &c.physics_hz);
+    Read(j, "", "control_hz", 1e-3, 1e4, &c.control_hz);
+    Read(j, "", "lidar_hz", 1e-3, 1e4, &so.lidar_hz);
+    Read(j, "", "field_hz", 1e-3, 1e4, &c.field_hz);
+    Read(j, "", "record_hz", 1e-3, 1e4, &c.record_hz);
+    Read(j, "", "lidar_horizontal_beams", 1, 1e5, &so.lidar_horizontal_beams);
+    Read(j, "", "lidar_vertical_beams", 1, 1e4, &so.lidar_vertical_beams);
+    Read(j, "", "depth_hz", 0.0, 1e4, &so.depth_hz);
+    Read(j, "", "depth_width", 1, 1e4, &so.depth_width);
+    Read(j, "", "depth_height", 1, 1e4, &so.depth_height);
+    Read(j, "", "down_hz", 0.0, 1e4, &so.down_hz);
+    Read(j, "", "down_rays", 1, 1e3, &so.down_rays);
+    Read(j, "", "down_fov_deg", 0.1, 179.0, &so.down_fov_deg);
+    Read(j, "", "down_range_m", 0.01, 1e3, &so.down_range_m);
+    Read(j, "", "lidar_insert_range_m", -1.0, 1e4, &so.lidar_insert_range_m);
+    Read(j, "", "uav_radius_m", 0.01, 5.0, &o.uav.radius_m);
+    Read(j, "", "v_max", 1e-3, 100.0, &o.uav.v_max_m_s);
+    Read(j, "", "a_max", 1e-3, 100.0, &o.uav.a_max_m_s2);
+    Read(j, "", "yaw_rate_max", 1e-3, 100.0, &o.uav.yaw_rate_max_rad_s);
+    Read(j, "", "reach_tolerance_m", 1e-3, 100.0, &c.reach_tolerance_m);
+    Read(j, "", "yaw_tolerance_rad", 1e-3, 3.15, &c.yaw_tolerance_rad);
+    Read(j, "", "replan_after_s", 1e-3, 1e6, &l.replan_after_s);
+    Read(j, "", "give_up_after_s", 1e-3, 1e6, &l.give_up_after_s);
+    Read(j, "", "max_duration_s", 1e-3, 1e7, &l.max_duration_s);
+    Read(j, "", "first_viewpoint", 0, 2e9, &l.first_viewpoint);
+    Read(j, "", "max_viewpoints", -2e9, 2e9, &l.max_viewpoints);  // < 0: all
+    Read(j, "", "max_wall_time_s", 0.0, 1e7, &l.max_wall_time_s);
+    Read(j, "", "lidar_noise_std_m", 0.0, 1.0, &so.lidar_noise_std_m);
+    Read(j, "", "noise_seed", 0, kMaxUint64, &so.noise_seed);
+    ReadAdaptation(j, &o.view.adaptation);
     ReadView(j, &o.view);
     Read(j, "", "cell_size_m", 0.01, 1.0, &o.cell_size_m);
-    Read(j, "", "guide_margin_m", 0.0, 5.0, &o.guide_margin_m);
-    Read(j, "", "static_planner", 0, 1, &o.static_planner);
-    Read(j, "", "static_sample_s", 1e-3, 10.0, &o.static_sample_s);
+    Read(j, "", "guide_margin_m", 0.0, 5.0, &c.legs.guide_margin_m);
+    Read(j, "", "static_planner", 0, 1, &c.legs.static_planner);
+    Read(j, "", "static_sample_s", 1e-3, 10.0, &c.legs.static_sample_s);
     const Json& mpc = Section(j, "", "mpc");
-    Read(mpc, "mpc", "horizon", 1, 1000, &o.mpc.horizon);
-    Read(mpc, "mpc", "safety_margin", 0.0, 5.0, &o.mpc.safety_margin);
-    Read(mpc, "mpc", "obstacle_radius", 0.01, 100.0, &o.mpc.obstacle_radius);
-    Read(mpc, "mpc", "position_weight", 0.0, 1e6, &o.mpc.position_weight);
-    Read(mpc, "mpc", "velocity_weight", 0.0, 1e6, &o.mpc.velocity_weight);
-    Read(mpc, "mpc", "input_weight", 1e-6, 1e6, &o.mpc.input_weight);
+    Read(mpc, "mpc", "horizon", 1, 1000, &c.mpc.horizon);
+    Read(mpc, "mpc", "safety_margin", 0.0, 5.0, &c.mpc.safety_margin);
+    Read(mpc, "mpc", "obstacle_radius", 0.01, 100.0, &c.mpc.obstacle_radius);
+    Read(mpc, "mpc", "position_weight", 0.0, 1e6, &c.mpc.position_weight);
+    Read(mpc, "mpc", "velocity_weight", 0.0, 1e6, &c.mpc.velocity_weight);
+    Read(mpc, "mpc", "input_weight", 1e-6, 1e6, &c.mpc.input_weight);
     const Json& follow = Section(j, "", "follow");
-    Read(follow, "follow", "v_ref", 1e-3, 100.0, &o.follow.v_ref);
-    Read(follow, "follow", "a_ref", 1e-3, 100.0, &o.follow.a_ref);
+    Read(follow, "follow", "v_ref", 1e-3, 100.0, &c.follow.v_ref);
+    Read(follow, "follow", "a_ref", 1e-3, 100.0, &c.follow.a_ref);
     ReadMap(j, &o.map);
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));

@@ -12,8 +12,8 @@ namespace asip {
 
 /// Overrides the fields of `base` present in j: the keys of SimOptionsToJson, the sections
 /// `view` (with `view.planner`), `mpc`, `follow` and `map` included; `view_adaptation` is
-/// "nominal", "yaw" or "yaw+position" (a mode other than nominal also sets `adapt`, and
-/// contradicts `adapt: false`). Then ValidateSimOptions.
+/// "nominal", "yaw" or "yaw+position", and `adapt: false` means nominal (and contradicts any
+/// other mode); both set SimOptions::view.adaptation. Then ValidateSimOptions.
 /// @throws InputError "FILE: KEY.PATH: what is wrong" for an unknown key, a wrong type, a
 /// non-finite number or a value out of range, and "FILE: simulate: ..." when the whole fails
 /// ValidateSimOptions.

@@ -36,16 +36,17 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
     // The window's start was drawn as a fraction in [0, 1e6): place it in this plan.
     s->first_viewpoint = static_cast<int>(static_cast<int64_t>(s->first_viewpoint) *
                                           (n - o.window_viewpoints + 1) / 1000000);
-    so.first_viewpoint = s->first_viewpoint;
-    so.max_viewpoints = o.window_viewpoints;
+    so.limits.first_viewpoint = s->first_viewpoint;
+    so.limits.max_viewpoints = o.window_viewpoints;
   } else {
     s->first_viewpoint = 0;
   }
-  s->viewpoints_flown = so.max_viewpoints >= 0 ? std::min(so.max_viewpoints, n - so.first_viewpoint)
-                                               : n - so.first_viewpoint;
-  so.lidar_noise_std_m = s->noise_std_m;
-  so.noise_seed = s->scene_seed * 7919 + static_cast<uint64_t>(s->index);
-  if (so.max_wall_time_s <= 0) so.max_wall_time_s = o.mission_wall_limit_s;
+  s->viewpoints_flown = so.limits.max_viewpoints >= 0
+                            ? std::min(so.limits.max_viewpoints, n - so.limits.first_viewpoint)
+                            : n - so.limits.first_viewpoint;
+  so.sensors.lidar_noise_std_m = s->noise_std_m;
+  so.sensors.noise_seed = s->scene_seed * 7919 + static_cast<uint64_t>(s->index);
+  if (so.limits.max_wall_time_s <= 0) so.limits.max_wall_time_s = o.mission_wall_limit_s;
   SimResult r = RunMission(scene, plan, so);
   const RunMetrics m = FillRunMetrics(scene, &r);
   s->visited = static_cast<int>(r.run.visits.size());
@@ -84,7 +85,7 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
         s.config = config;
         s.scene_seed = o.seed + static_cast<uint64_t>(i);
         s.obstacles = o.obstacles;
-        s.noise_std_m = o.sim.lidar_noise_std_m;
+        s.noise_std_m = o.sim.sensors.lidar_noise_std_m;
         list.push_back(s);
       }
     }

@@ -82,8 +82,7 @@ double OccludedArea(const WindowViews& v) {
 OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& setup,
                        const WindowViews& views, ViewAdaptation mode, const EvalOptions& eo) {
   SimOptions so = o.sim;
-  so.adapt = mode != ViewAdaptation::kNominal;
-  so.view_adaptation = mode == ViewAdaptation::kNominal ? ViewAdaptation::kYaw : mode;
+  so.view.adaptation = mode;
   SimResult r = RunMission(setup.truth, setup.window, so);
   const RunMetrics m = FillRunMetrics(setup.truth, &r);
   OcclusionFlight f;

@@ -30,9 +30,10 @@ namespace {
 constexpr int kFixed = 3;  // k - 1 fixed control points at each end of the cubic (order k = 4)
 
 void Validate(const BsplineOptimizerOptions& o) {
-  if (!(o.uav_radius >= 0) || !(o.safety_margin >= 0) || !(o.v_max > 0) || !(o.a_max > 0) ||
-      !(o.knot_interval > 0) || o.max_iterations < 1 || o.max_retries < 0 ||
-      !(o.collision_weight_growth >= 1) || !(o.check_step > 0) || !(o.relative_decrease >= 0)) {
+  if (!(o.uav.radius_m >= 0) || !(o.safety_margin >= 0) || !(o.uav.v_max_m_s > 0) ||
+      !(o.uav.a_max_m_s2 > 0) || !(o.knot_interval > 0) || o.max_iterations < 1 ||
+      o.max_retries < 0 || !(o.collision_weight_growth >= 1) || !(o.check_step > 0) ||
+      !(o.relative_decrease >= 0)) {
     throw std::invalid_argument(
         "BsplineOptimizerOptions: radius and margin must be >= 0, v_max, a_max, knot_interval "
         "and check_step > 0, max_iterations >= 1, max_retries >= 0, growth >= 1, "
@@ -97,7 +98,7 @@ std::vector<Vec3> BuildGuidePath(const std::vector<Vec3>& waypoints, const Colli
                                  const BsplineOptimizerOptions& o) {
   if (waypoints.empty()) return {};
   std::vector<Vec3> guide = {waypoints.front()};
-  const double wide = o.uav_radius + o.safety_margin;
+  const double wide = o.uav.radius_m + o.safety_margin;
   for (size_t i = 1; i < waypoints.size(); ++i) {
     const Vec3& a = guide.back();
     const Vec3& b = waypoints[i];
@@ -106,7 +107,7 @@ std::vector<Vec3> BuildGuidePath(const std::vector<Vec3>& waypoints, const Colli
       continue;
     }
     GridSearchResult found;
-    for (double clearance : {wide, o.uav_radius}) {  // narrow passages: the hard radius only
+    for (double clearance : {wide, o.uav.radius_m}) {  // narrow passages: the hard radius only
       found = GridSearch(
           a, b, [&](const Vec3& p) { return field.Distance(p) < clearance; }, o.search);
       if (found.status == GridSearchStatus::kFound) break;
@@ -121,12 +122,13 @@ Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
                                     const BsplineOptimizerOptions& o, double* interval) {
   if (guide.empty()) throw std::invalid_argument("GuideControlPoints: empty guide path");
   const double length = PolylineLength(guide);
-  const double total = TrapezoidalDuration(length, o.v_max, o.a_max);
+  const double total = TrapezoidalDuration(length, o.uav.v_max_m_s, o.uav.a_max_m_s2);
   const int m = std::max(2, static_cast<int>(std::ceil(total / o.knot_interval - 1e-9)));
   const double dt = total > 0.0 ? total / m : o.knot_interval;
   std::vector<double> s(m + 1, 0.0);
   if (total > 0.0) {
-    const std::vector<double> prof = TrapezoidalArcLengths(length, o.v_max, o.a_max, dt);
+    const std::vector<double> prof =
+        TrapezoidalArcLengths(length, o.uav.v_max_m_s, o.uav.a_max_m_s2, dt);
     for (int j = 0; j <= m; ++j) s[j] = prof[std::min<size_t>(j, prof.size() - 1)];
     s[m] = length;
   }
@@ -160,10 +162,10 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
   BsplineCostContext ctx;
   ctx.reference = &reference;
   ctx.field = &field;
-  ctx.clearance = o.uav_radius + o.safety_margin;
+  ctx.clearance = o.uav.radius_m + o.safety_margin;
   ctx.interval = dt;
-  ctx.v_max = o.v_max;
-  ctx.a_max = o.a_max;
+  ctx.v_max = o.uav.v_max_m_s;
+  ctx.a_max = o.uav.a_max_m_s2;
   ctx.weights = o.weights;
 
   LBFGSpp::LBFGSParam<double> param;
@@ -190,7 +192,7 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
     objective.StoreBest();
     r.cost = TotalCost(ctrl, ctx, nullptr);
     const UniformBSpline s(ctrl, dt);
-    if (MinClearance(s, field, o.check_step) >= o.uav_radius) {
+    if (MinClearance(s, field, o.check_step) >= o.uav.radius_m) {
       clear = true;
       break;
     }
@@ -201,8 +203,8 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
   r.status = clear ? StaticPlanStatus::kOptimized : StaticPlanStatus::kFallback;
   // Time allocation: stretch the knot interval until the derivative control points (which
   // bound speed and acceleration) are within the limits.
-  const double ratio = std::max({1.0, spline.MaxDerivativeBound(1) / o.v_max,
-                                 std::sqrt(spline.MaxDerivativeBound(2) / o.a_max)});
+  const double ratio = std::max({1.0, spline.MaxDerivativeBound(1) / o.uav.v_max_m_s,
+                                 std::sqrt(spline.MaxDerivativeBound(2) / o.uav.a_max_m_s2)});
   if (ratio > 1.0) spline.set_interval(dt * ratio * (1.0 + 1e-9));
   r.time_scale = ratio;
   r.min_clearance = MinClearance(spline, field, o.check_step);

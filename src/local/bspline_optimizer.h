@@ -10,15 +10,14 @@
 #include "local/bspline_costs.h"
 #include "local/collision_field.h"
 #include "local/grid_search.h"
+#include "world/uav.h"
 
 namespace asip {
 
 struct BsplineOptimizerOptions {
   BsplineCostWeights weights;            ///< a_control, a_smooth, a_collision, a_feasibility
-  double uav_radius = 0.3;               ///< hard clearance the result must keep [m]
-  double safety_margin = 0.2;            ///< J_collision asks for uav_radius + this [m]
-  double v_max = 1.0;                    ///< speed limit [m/s]
-  double a_max = 1.0;                    ///< acceleration limit [m/s^2]
+  UavLimits uav;                         ///< the radius the result keeps, its v / a limits
+  double safety_margin = 0.2;            ///< J_collision asks for the radius + this [m]
   double knot_interval = 0.3;            ///< longest knot interval of the time allocation [s]
   int max_iterations = 100;              ///< L-BFGS iterations per attempt
   double gradient_tolerance = 1e-3;      ///< L-BFGS stops when ||grad J|| is below this
@@ -31,7 +30,7 @@ struct BsplineOptimizerOptions {
 };
 
 enum class StaticPlanStatus {
-  kOptimized,  ///< optimised spline, collision-free (keeps uav_radius) and within v/a limits
+  kOptimized,  ///< optimised spline, collision-free (keeps the radius) and within v/a limits
   kFallback,   ///< every attempt still collided: the spline follows the guide path closely
   kNoPath,     ///< the grid search found no collision-free guide path; no trajectory
 };
@@ -53,8 +52,8 @@ struct StaticPlanResult {
   double time_s = 0.0;            ///< wall-clock time [s]
 };
 
-/// Guide polyline through `waypoints`: consecutive pairs joined straight when that keeps
-/// uav_radius + safety_margin from the field, else by GridSearch. Empty if a pair has no path.
+/// Guide polyline through `waypoints`: consecutive pairs joined straight when that keeps the
+/// UAV's radius + safety_margin from the field, else by GridSearch. Empty if a pair has no path.
 std::vector<Vec3> BuildGuidePath(const std::vector<Vec3>& waypoints, const CollisionField& field,
                                  const BsplineOptimizerOptions& options = {});
 
@@ -66,7 +65,7 @@ Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
 
 /// Optimises the spline along an already collision-free `guide` (at least 2 points): L-BFGS
 /// over the free control points, retried with a_collision x growth while the sampled curve
-/// comes closer than uav_radius to the field, then the knot interval stretched until the
+/// comes closer than the UAV's radius to the field, then the knot interval stretched until the
 /// speed and acceleration bounds hold. @throws std::invalid_argument for fewer than 2 points or
 /// bad options.
 StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const CollisionField& field,

@@ -57,10 +57,10 @@ std::vector<MpcState> SampleReference(const UniformBSpline& trajectory, double t
   return ref;
 }
 
-MpcController::MpcController(const MpcOptions& o) : opts_(o) {
-  if (o.horizon < 1 || !(o.dt > 0) || !(o.v_max > 0) || !(o.a_max > 0) ||
+MpcController::MpcController(const UavLimits& uav, const MpcOptions& o) : uav_(uav), opts_(o) {
+  if (o.horizon < 1 || !(o.dt > 0) || !(uav.v_max_m_s > 0) || !(uav.a_max_m_s2 > 0) ||
       !(o.position_weight >= 0) || !(o.velocity_weight >= 0) || !(o.input_weight > 0) ||
-      !(o.uav_radius >= 0) || !(o.safety_margin >= 0) || !(o.voxel_size >= 0) ||
+      !(uav.radius_m >= 0) || !(o.safety_margin >= 0) || !(o.map_resolution_m >= 0) ||
       o.max_planes_per_step < 0 || o.max_relinearisations < 0) {
     throw std::invalid_argument(
         "MpcOptions: horizon >= 1, dt, v_max, a_max and input_weight > 0, other weights, "
@@ -138,8 +138,8 @@ struct MpcQp {
   int num_planes = 0;
 };
 
-MpcQp BuildQp(const MpcOptions& o, const Eigen::MatrixXd& sp, const Eigen::MatrixXd& sv,
-              const Eigen::MatrixXd& hessian, const MpcState& x0,
+MpcQp BuildQp(const UavLimits& uav, const MpcOptions& o, const Eigen::MatrixXd& sp,
+              const Eigen::MatrixXd& sv, const Eigen::MatrixXd& hessian, const MpcState& x0,
               const std::vector<MpcState>& reference, const std::vector<Vec3>& lin_p,
               const CollisionField& field) {
   const int n = o.horizon;
@@ -158,12 +158,12 @@ MpcQp BuildQp(const MpcOptions& o, const Eigen::MatrixXd& sp, const Eigen::Matri
   qp.q = 2.0 * (o.position_weight * sp.transpose() * (p_free - p_ref) +
                 o.velocity_weight * sv.transpose() * (v_free - v_ref));
 
-  const double clearance = o.uav_radius + o.safety_margin + 0.5 * o.voxel_size;
+  const double clearance = uav.radius_m + o.safety_margin + 0.5 * o.map_resolution_m;
   std::vector<int> plane_step;
   std::vector<Vec3> plane_n;
   std::vector<double> plane_c;
   for (int k = 1; k <= n; ++k) {
-    const double escape = 0.5 * o.a_max * (k * dt) * (k * dt);
+    const double escape = 0.5 * uav.a_max_m_s2 * (k * dt) * (k * dt);
     SeparatingPlanes(lin_p[k], x0.p, field.OccupiedNear(lin_p[k], o.obstacle_radius), clearance,
                      escape, o.max_planes_per_step, &plane_n, &plane_c);
     plane_step.resize(plane_n.size(), k);
@@ -176,13 +176,13 @@ MpcQp BuildQp(const MpcOptions& o, const Eigen::MatrixXd& sp, const Eigen::Matri
   qp.l.resize(m);
   qp.u.resize(m);
   qp.A.topRows(3 * n).setIdentity();
-  qp.l.head(3 * n).setConstant(-o.a_max);
-  qp.u.head(3 * n).setConstant(o.a_max);
+  qp.l.head(3 * n).setConstant(-uav.a_max_m_s2);
+  qp.u.head(3 * n).setConstant(uav.a_max_m_s2);
   qp.A.middleRows(3 * n, 3 * n) = sv;
   qp.l.segment(3 * n, 3 * n).setConstant(-kQpInfinity);
   qp.u.segment(3 * n, 3 * n).setConstant(kQpInfinity);
   for (int k = 0; k < n; ++k) {
-    qp.balls.push_back({3 * n + 3 * k, 3, o.v_max, -v_free.segment<3>(3 * k)});
+    qp.balls.push_back({3 * n + 3 * k, 3, uav.v_max_m_s, -v_free.segment<3>(3 * k)});
   }
   int row = fixed_rows;
   for (size_t i = 0; i < plane_n.size(); ++i, ++row) {
@@ -201,104 +201,135 @@ MpcSolution MpcController::Solve(const MpcState& x0, const std::vector<MpcState>
                                  const CollisionField& field) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = opts_.horizon;
-  const double dt = opts_.dt;
   if (static_cast<int>(reference.size()) != n + 1) {
     throw std::invalid_argument(
         fmt::format("MpcController::Solve: reference has {} states, expected horizon + 1 = {}",
                     reference.size(), n + 1));
   }
-  // Linearisation trajectory: the previous inputs shifted by one step (braking appended), or
-  // the reference when there are none.
+  const std::vector<Vec3> shifted = ShiftedInputs(x0);
+  std::vector<Vec3> lin_p = Linearisation(x0, shifted, reference);
+  QpWarmStart warm = WarmStart(shifted);
+  MpcSolution sol;
+  QpResult res;
+  const bool solved = SolveAround(x0, reference, field, &lin_p, &warm, &sol, &res);
+  Accept(x0, shifted, field, solved, res, &sol);
+  prev_a_ = sol.a;
+  sol.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sol;
+}
+
+std::vector<Vec3> MpcController::ShiftedInputs(const MpcState& x0) const {
+  const int n = opts_.horizon;
+  const double dt = opts_.dt;
   std::vector<Vec3> shifted;
-  if (static_cast<int>(prev_a_.size()) == n) {
-    shifted.assign(prev_a_.begin() + 1, prev_a_.end());
-    std::vector<Vec3> p_tmp, v_tmp;
-    Rollout(x0, shifted, dt, &p_tmp, &v_tmp);
-    shifted.push_back(BrakingInputs(v_tmp.back(), 1, dt, opts_.a_max).front());
-  }
+  if (static_cast<int>(prev_a_.size()) != n) return shifted;
+  shifted.assign(prev_a_.begin() + 1, prev_a_.end());
+  std::vector<Vec3> p_tmp, v_tmp;
+  Rollout(x0, shifted, dt, &p_tmp, &v_tmp);
+  shifted.push_back(BrakingInputs(v_tmp.back(), 1, dt, uav_.a_max_m_s2).front());
+  return shifted;
+}
+
+std::vector<Vec3> MpcController::Linearisation(const MpcState& x0, const std::vector<Vec3>& shifted,
+                                               const std::vector<MpcState>& reference) const {
   std::vector<Vec3> lin_p, lin_v;
   if (!shifted.empty()) {
-    Rollout(x0, shifted, dt, &lin_p, &lin_v);
+    Rollout(x0, shifted, opts_.dt, &lin_p, &lin_v);
   } else {
     for (const MpcState& s : reference) lin_p.push_back(s.p);
     lin_p.front() = x0.p;
   }
+  return lin_p;
+}
+
+QpWarmStart MpcController::WarmStart(const std::vector<Vec3>& shifted) const {
+  const int n = opts_.horizon;
+  const int fixed_rows = FixedRows();
   QpWarmStart warm;
-  const int fixed_rows = 6 * n;  // rows of the same meaning in every solve (see BuildQp)
-  if (!shifted.empty()) {
-    warm.x.resize(3 * n);
-    for (int k = 0; k < n; ++k) warm.x.segment<3>(3 * k) = shifted[k];
-    if (prev_y_.size() == fixed_rows) {
-      warm.y = Eigen::VectorXd::Zero(fixed_rows);
-      for (int b = 0; b < 2; ++b) {  // shift the duals of the fixed blocks by one step
-        const int base = 3 * n * b;
-        warm.y.segment(base, 3 * (n - 1)) = prev_y_.segment(base + 3, 3 * (n - 1));
-      }
+  if (shifted.empty()) return warm;
+  warm.x.resize(3 * n);
+  for (int k = 0; k < n; ++k) warm.x.segment<3>(3 * k) = shifted[k];
+  if (prev_y_.size() == fixed_rows) {
+    warm.y = Eigen::VectorXd::Zero(fixed_rows);
+    for (int b = 0; b < 2; ++b) {  // shift the duals of the fixed blocks by one step
+      const int base = 3 * n * b;
+      warm.y.segment(base, 3 * (n - 1)) = prev_y_.segment(base + 3, 3 * (n - 1));
     }
   }
+  return warm;
+}
 
-  MpcSolution sol;
-  const double clearance = opts_.uav_radius + opts_.safety_margin + 0.5 * opts_.voxel_size;
+bool MpcController::SolveAround(const MpcState& x0, const std::vector<MpcState>& reference,
+                                const CollisionField& field, std::vector<Vec3>* lin_p,
+                                QpWarmStart* warm, MpcSolution* sol, QpResult* res) const {
+  const int n = opts_.horizon;
+  const int fixed_rows = FixedRows();
+  const double clearance = uav_.radius_m + opts_.safety_margin + 0.5 * opts_.map_resolution_m;
   // Voxels farther than obstacle_radius from a linearisation point were not looked at: a
   // solution that strays further than this from it is re-linearised around itself.
   const double reach = std::max(0.0, opts_.obstacle_radius - clearance);
   bool solved = false;
-  QpResult res;
   for (int pass = 0; pass <= opts_.max_relinearisations; ++pass) {
     // Normals must start in free space on this side of every obstacle: cut the linearisation
     // trajectory where it first meets one (a reference may pass through a wall).
     for (int k = 1; k <= n; ++k) {
-      if (!field.SegmentFree(lin_p[k - 1], lin_p[k], opts_.uav_radius)) lin_p[k] = lin_p[k - 1];
+      if (!field.SegmentFree((*lin_p)[k - 1], (*lin_p)[k], uav_.radius_m)) {
+        (*lin_p)[k] = (*lin_p)[k - 1];
+      }
     }
-    MpcQp built = BuildQp(opts_, sp_, sv_, hessian_, x0, reference, lin_p, field);
-    if (warm.y.size() > 0) warm.y.conservativeResize(built.qp.A.rows());
-    if (warm.y.size() > fixed_rows) warm.y.tail(warm.y.size() - fixed_rows).setZero();
-    res = SolveQp(built.qp, opts_.qp, warm);
-    sol.qp_status = res.status;
-    sol.qp_iterations += res.iterations;
-    sol.num_planes = built.num_planes;
-    solved = res.status == QpStatus::kSolved;
+    MpcQp built = BuildQp(uav_, opts_, sp_, sv_, hessian_, x0, reference, *lin_p, field);
+    if (warm->y.size() > 0) warm->y.conservativeResize(built.qp.A.rows());
+    if (warm->y.size() > fixed_rows) warm->y.tail(warm->y.size() - fixed_rows).setZero();
+    *res = SolveQp(built.qp, opts_.qp, *warm);
+    sol->qp_status = res->status;
+    sol->qp_iterations += res->iterations;
+    sol->num_planes = built.num_planes;
+    solved = res->status == QpStatus::kSolved;
     if (!solved) break;
-    sol.a.resize(n);
+    sol->a.resize(n);
     for (int k = 0; k < n; ++k) {
-      sol.a[k] = res.x.segment<3>(3 * k).cwiseMax(-opts_.a_max).cwiseMin(opts_.a_max);
+      sol->a[k] = res->x.segment<3>(3 * k).cwiseMax(-uav_.a_max_m_s2).cwiseMin(uav_.a_max_m_s2);
     }
-    Rollout(x0, sol.a, dt, &sol.p, &sol.v);
+    Rollout(x0, sol->a, opts_.dt, &sol->p, &sol->v);
     // Done unless the solution left the region whose voxels were looked at.
     double stray = 0.0;
-    for (int k = 1; k <= n; ++k) stray = std::max(stray, (sol.p[k] - lin_p[k]).norm());
+    for (int k = 1; k <= n; ++k) stray = std::max(stray, (sol->p[k] - (*lin_p)[k]).norm());
     if (stray <= reach) break;
-    lin_p = sol.p;
-    warm.x = res.x;
-    warm.y = res.y;
+    *lin_p = sol->p;
+    warm->x = res->x;
+    warm->y = res->y;
   }
+  return solved;
+}
 
+void MpcController::Accept(const MpcState& x0, const std::vector<Vec3>& shifted,
+                           const CollisionField& field, bool solved, const QpResult& res,
+                           MpcSolution* sol) {
+  const int n = opts_.horizon;
+  const double dt = opts_.dt;
   auto trajectory_free = [&](const std::vector<Vec3>& p) {
     for (size_t k = 1; k < p.size(); ++k) {
-      if (field.Distance(p[k]) < opts_.uav_radius) return false;
+      if (field.Distance(p[k]) < uav_.radius_m) return false;
     }
     return true;
   };
-  bool ok = solved && trajectory_free(sol.p);
+  bool ok = solved && trajectory_free(sol->p);
   if (ok) {
-    sol.status = MpcStatus::kSolved;
-    prev_y_ = res.y.head(fixed_rows);
+    sol->status = MpcStatus::kSolved;
+    prev_y_ = res.y.head(FixedRows());
   }
   if (!ok && !shifted.empty()) {
-    sol.a = shifted;
-    Rollout(x0, sol.a, dt, &sol.p, &sol.v);
-    ok = trajectory_free(sol.p);
-    if (ok) sol.status = MpcStatus::kKeptPrevious;
+    sol->a = shifted;
+    Rollout(x0, sol->a, dt, &sol->p, &sol->v);
+    ok = trajectory_free(sol->p);
+    if (ok) sol->status = MpcStatus::kKeptPrevious;
   }
   if (!ok) {
-    sol.a = BrakingInputs(x0.v, n, dt, opts_.a_max);
-    Rollout(x0, sol.a, dt, &sol.p, &sol.v);
-    sol.status = MpcStatus::kBraking;
+    sol->a = BrakingInputs(x0.v, n, dt, uav_.a_max_m_s2);
+    Rollout(x0, sol->a, dt, &sol->p, &sol->v);
+    sol->status = MpcStatus::kBraking;
   }
-  if (sol.status != MpcStatus::kSolved) prev_y_.resize(0);
-  prev_a_ = sol.a;
-  sol.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return sol;
+  if (sol->status != MpcStatus::kSolved) prev_y_.resize(0);
 }
 
 }  // namespace asip

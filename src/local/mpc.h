@@ -8,6 +8,7 @@
 #include "local/bspline.h"
 #include "local/collision_field.h"
 #include "local/qp_admm.h"
+#include "world/uav.h"
 
 namespace asip {
 
@@ -17,11 +18,8 @@ struct MpcOptions {
   double position_weight = 1.0;       ///< weight of ||p_k - p_ref_k||^2 [1/m^2]
   double velocity_weight = 1.0;       ///< weight of ||v_k - v_ref_k||^2 [s^2/m^2]
   double input_weight = 0.1;          ///< lambda_u, weight of ||u_k||^2 [s^4/m^2]
-  double v_max = 1.0;                 ///< speed limit |v| <= v_max (a ball constraint) [m/s]
-  double a_max = 1.0;                 ///< |u| per axis [m/s^2] (u_min = -a_max, u_max = a_max)
-  double uav_radius = 0.3;            ///< hard clearance a kept trajectory must have [m]
-  double safety_margin = 0.1;         ///< the half-spaces keep uav_radius + this + half a voxel [m]
-  double voxel_size = 0.1;            ///< size of the occupied voxels the field reports [m]
+  double safety_margin = 0.1;         ///< the half-spaces keep the radius + this + half a voxel [m]
+  double map_resolution_m = 0.1;      ///< side of the occupied voxels the field reports [m]
   double obstacle_radius = 1.5;       ///< occupied voxels within this of a horizon point count [m]
   int max_planes_per_step = 4;        ///< separating half-spaces per horizon point [-]
   int max_relinearisations = 2;       ///< extra QPs when the solution strays from the linearisation
@@ -61,20 +59,22 @@ struct MpcSolution {
 };
 
 /// Re-solved at every control step (10 Hz). Condensed: the QP variables are the 3N inputs, the
-/// states are affine in them. Constraints: the input box, the speed ball |v_k| <= v_max (exact,
-/// the ADMM projects onto it), and per horizon point up to max_planes_per_step half-spaces
-/// separating it from the nearest occupied voxels, built around the previous solution shifted
-/// by one step (which also warm-starts the QP); the first solve linearises around the
-/// reference, cut where it first meets an obstacle. A solution that strays further from the
-/// linearisation than the voxel query reached is re-linearised around itself. A failed QP, or
-/// a solution whose rollout comes closer than uav_radius to the field, keeps the previous
-/// inputs if their rollout is free, else brakes.
+/// states are affine in them. Constraints: the input box |u| <= a_max per axis, the speed ball
+/// |v_k| <= v_max (exact, the ADMM projects onto it), and per horizon point up to
+/// max_planes_per_step half-spaces separating it from the nearest occupied voxels, built around
+/// the previous solution shifted by one step (which also warm-starts the QP); the first solve
+/// linearises around the reference, cut where it first meets an obstacle. A solution that
+/// strays further from the linearisation than the voxel query reached is re-linearised around
+/// itself. A failed QP, or a solution whose rollout comes closer than the UAV's radius to the
+/// field, keeps the previous inputs if their rollout is free, else brakes.
 class MpcController {
  public:
+  /// Tracks with the limits and radius of `uav`.
   /// @throws std::invalid_argument for a non-positive horizon, step, limit or weight.
-  explicit MpcController(const MpcOptions& options = {});
+  explicit MpcController(const UavLimits& uav = {}, const MpcOptions& options = {});
 
   const MpcOptions& options() const { return opts_; }
+  const UavLimits& uav() const { return uav_; }
 
   /// One MPC step from state x0. `reference` holds the N + 1 states of k = 0..N (the first is
   /// ignored). @throws std::invalid_argument when the reference has the wrong size.
@@ -85,6 +85,26 @@ class MpcController {
   void Reset();
 
  private:
+  // Rows of the same meaning in every solve: the input box and the speed balls (see BuildQp).
+  int FixedRows() const { return 6 * opts_.horizon; }
+  // The previous inputs shifted by one step, braking appended; empty when there are none.
+  std::vector<Vec3> ShiftedInputs(const MpcState& x0) const;
+  // Positions k = 0..N to linearise around: the shifted inputs' rollout, else the reference.
+  std::vector<Vec3> Linearisation(const MpcState& x0, const std::vector<Vec3>& shifted,
+                                  const std::vector<MpcState>& reference) const;
+  // The QP's warm start from the shifted inputs and the previous duals shifted by one step.
+  QpWarmStart WarmStart(const std::vector<Vec3>& shifted) const;
+  // Solves the QP around *lin_p, re-linearising around the solution while it strays beyond
+  // the voxels looked at; fills the inputs and rollout of *sol. True when the last QP solved.
+  bool SolveAround(const MpcState& x0, const std::vector<MpcState>& reference,
+                   const CollisionField& field, std::vector<Vec3>* lin_p, QpWarmStart* warm,
+                   MpcSolution* sol, QpResult* res) const;
+  // Keeps a solved, collision-free *sol, else the shifted inputs if their rollout is free,
+  // else braking; sets its status and the duals kept for the next warm start.
+  void Accept(const MpcState& x0, const std::vector<Vec3>& shifted, const CollisionField& field,
+              bool solved, const QpResult& res, MpcSolution* sol);
+
+  UavLimits uav_;
   MpcOptions opts_;
   Eigen::MatrixXd sp_;        // 3N x 3N: positions p_1..p_N = free response + sp_ * U
   Eigen::MatrixXd sv_;        // 3N x 3N: velocities v_1..v_N = free response + sv_ * U

@@ -12,9 +12,11 @@
 #include <optional>
 #include <stdexcept>
 
-#include "local/bspline_optimizer.h"
 #include "sensing/depth_camera.h"
+#include "sensing/lidar.h"
 #include "sensing/voxel_map.h"
+#include "sim/leg_planner.h"
+#include "sim/safety_guard.h"
 
 namespace asip {
 
@@ -44,9 +46,20 @@ std::vector<int> ViewpointVertices(const std::vector<Vec3>& path,
   return idx;
 }
 
-// Direct tracking after this many braking MPC solves in a row, with these gains [1/s^2, 1/s].
+// Failed MPC solves in a row (braking, or kept previous inputs, which run out) after which
+// the leg is re-planned [1].
+constexpr int kReplanAfterBrakes = 5;
+// Direct tracking after this many failed solves in a row, with these gains [1/s^2, 1/s].
 constexpr int kTrackAfterBrakes = 10;
 constexpr double kTrackKp = 2.0, kTrackKd = 1.5;
+// No progress for this long past replan_after_s: the guard treats the MPC as stuck [s].
+constexpr double kStuckAfterReplan = 1.0;
+// The wall clock is read every this many physics steps [1].
+constexpr int kWallClockEvery = 500;
+// The down sensor's nearest return [m].
+constexpr double kDownRangeMin = 0.05;
+// Log-odds written into the obstacle maps for a sensor return: occupied for good [1].
+constexpr float kReturnLogOdds = 100.0f;
 
 int Every(double base_hz, double hz) {
   return std::max(1, static_cast<int>(std::lround(base_hz / hz)));
@@ -63,6 +76,20 @@ double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p) {
 
 namespace {
 
+// What one FlyTo keeps between control periods.
+struct LegState {
+  Vec3 goal;
+  double give_up_after_s;
+  PathFollower follow;
+  double best = std::numeric_limits<double>::infinity();  // least distance left so far [m]
+  double last_progress = 0.0;  // when the distance left last fell by progress_step_m [s]
+  bool replanned = false;      // re-planned since the last progress
+  int braking_run = 0;         // failed MPC solves in a row
+  double arrived_at = -1.0;    // when the UAV first came within the tolerance of goal [s]
+  bool dwell_over = false;     // max_dwell_s spent at the goal: the nominal yaw, then done
+  Vec3 a = Vec3::Zero();       // the acceleration applied until the next control period
+};
+
 // Everything that changes while flying, with the per-step work.
 class Flight {
  public:
@@ -76,36 +103,22 @@ class Flight {
         hits_(MakeSceneMap(truth, MapOptions(o))),
         unexplained_(MakeSceneMap(truth, MapOptions(o))),
         field_(truth, obstacles_, o.field),
-        mpc_(MpcOpts(o)),
-        rng_(o.noise_seed),
+        legs_(field_, o.uav, truth.wall_height, o.control.legs),
+        mpc_(o.uav, MpcOpts(o)),
+        rng_(o.sensors.noise_seed),
         wall_start_(std::chrono::steady_clock::now()) {
     map_.SeedFromScene(truth);
     obstacles_.SeedFromScene(truth);
-    lidar_.horizontal_beams = o.lidar_horizontal_beams;
-    lidar_.vertical_beams = o.lidar_vertical_beams;
-    lidar_.noise_std_m = o.lidar_noise_std_m;
-    phys_dt_ = 1.0 / o.physics_hz;
-    ctrl_every_ = Every(o.physics_hz, o.control_hz);
-    lidar_every_ = Every(o.physics_hz, o.lidar_hz);
-    if (o.depth_hz > 0) {
-      depth_ = DepthFromCamera(o.camera, o.depth_width, o.depth_height);
-      depth_.noise_std_m = o.lidar_noise_std_m;
-      depth_every_ = Every(o.physics_hz, o.depth_hz);
-    }
-    if (o.down_hz > 0) {
-      down_.hfov_deg = down_.vfov_deg = o.down_fov_deg;
-      down_.width = down_.height = o.down_rays;
-      down_.range_min_m = 0.05;
-      down_.range_max_m = o.down_range_m;
-      down_.noise_std_m = o.lidar_noise_std_m;
-      down_every_ = Every(o.physics_hz, o.down_hz);
-    }
-    field_every_ = Every(o.physics_hz, o.field_hz);
-    record_every_ = Every(o.physics_hz, o.record_hz);
+    SetUpSensors();
+    const SimControlOptions& c = o.control;
+    phys_dt_ = 1.0 / c.physics_hz;
+    ctrl_every_ = Every(c.physics_hz, c.control_hz);
+    field_every_ = Every(c.physics_hz, c.field_hz);
+    record_every_ = Every(c.physics_hz, c.record_hz);
     p_ = StartOf(truth);
-    if (EffectiveAdaptation(o) != ViewAdaptation::kNominal) {
+    if (o.view.adaptation != ViewAdaptation::kNominal) {
       adapter_.emplace(truth, o.camera, o.cell_size_m, o.view);
-      view_every_ = Every(o.physics_hz, o.view.planner.update_hz);
+      view_every_ = Every(c.physics_hz, o.view.planner.update_hz);
     }
     result_.min_clearance_m = std::numeric_limits<double>::infinity();
     Sense();
@@ -114,151 +127,24 @@ class Flight {
     Record();
   }
 
-  static VoxelMapOptions MapOptions(const SimOptions& o) {
-    VoxelMapOptions m = o.map;
-    m.insert_max_range_m = o.lidar_insert_range_m;
-    return m;
-  }
-  static MpcOptions MpcOpts(const SimOptions& o) {
-    MpcOptions m = o.mpc;
-    m.dt = 1.0 / o.control_hz;
-    m.v_max = o.v_max;
-    m.a_max = o.a_max;
-    m.uav_radius = o.uav_radius_m;
-    m.voxel_size = o.map.resolution_m;
-    return m;
-  }
-
   // Flies toward viewpoint vps[i] along `leg`; returns "" when reached, else the reason to
   // skip. With view adaptation the yaw follows the view-angle planner, and the viewpoint is
   // done once the planner is back at the nominal yaw (or after max_dwell_s there).
   std::string FlyLeg(const std::vector<Viewpoint>& vps, size_t i, std::vector<Vec3> leg) {
     const Viewpoint& vp = vps[i];
-    const std::string reason = FlyTo(vps, i, vp.p, std::move(leg), o_.give_up_after_s);
+    const std::string reason = FlyTo(vps, i, vp.p, std::move(leg), o_.limits.give_up_after_s);
     if (!reason.empty()) return reason;
     result_.run.visits.push_back({vp.id, t_, yaw_});
-    if (adapter_ && EffectiveAdaptation(o_) == ViewAdaptation::kYawAndPosition) {
+    if (adapter_ && o_.view.adaptation == ViewAdaptation::kYawAndPosition) {
       // Beyond the paper: step sideways or back, within max_offset_m, to see past the obstacle.
       const std::optional<Vec3> q =
-          adapter_->ShiftedPosition(obstacles_, field_, vp, p_, o_.uav_radius_m);
+          adapter_->ShiftedPosition(obstacles_, field_, vp, p_, o_.uav.radius_m);
       if (q) {
         ++result_.position_shifts;
-        FlyTo(vps, i, *q, {p_, *q}, o_.replan_after_s);  // best effort: no visit, no skip
+        FlyTo(vps, i, *q, {p_, *q}, o_.limits.replan_after_s);  // best effort: no visit, no skip
       }
     }
     return "";
-  }
-
-  // Flies to `goal` along `leg` with viewpoint vps[i]'s yaw as the nominal one.
-  std::string FlyTo(const std::vector<Viewpoint>& vps, size_t i, const Vec3& goal,
-                    std::vector<Vec3> leg, double give_up_after_s) {
-    const Viewpoint& vp = vps[i];
-    double arrived_at = -1.0;  // when the UAV first came within the tolerance of goal [s]
-    yaw_goal_ = vp.yaw;
-    view_settled_ = true;
-    bool dwell_over = false;        // max_dwell_s spent at the goal: the nominal yaw, then done
-    if (t_ >= o_.max_duration_s) {  // before planning a leg that cannot be flown
-      result_.timed_out = true;
-      return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
-    }
-    PathFollower follow(Guide(leg), o_.follow);
-    double best = std::numeric_limits<double>::infinity();
-    double last_progress = t_;
-    bool replanned = false;
-    int braking_run = 0;
-    Vec3 a = Vec3::Zero();
-    for (;;) {
-      if (t_ >= o_.max_duration_s) {
-        result_.timed_out = true;
-        return fmt::format("mission time limit of {:g} s reached", o_.max_duration_s);
-      }
-      if (o_.max_wall_time_s > 0 && step_ % 500 == 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() >
-              o_.max_wall_time_s) {
-        result_.timed_out = true;
-        return fmt::format("computation time limit of {:g} s reached", o_.max_wall_time_s);
-      }
-      if (step_ % ctrl_every_ == 0) {
-        if (AnyOccupiedWithin(hits_, goal, o_.uav_radius_m)) {
-          return fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
-                             o_.uav_radius_m);
-        }
-        follow.Advance(p_);
-        const double remaining = follow.Remaining(p_);
-        if (remaining < best - o_.progress_step_m) {
-          best = remaining;
-          last_progress = t_;
-          replanned = false;
-        }
-        if (t_ - last_progress > give_up_after_s) {
-          if (arrived_at >= 0) {
-            return fmt::format(
-                "reached, but position and yaw were not held there together within {:g} s",
-                give_up_after_s);
-          }
-          // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
-          const bool hidden = map_.State(goal) != VoxelState::kFree &&
-                              map_.FirstOccupied(p_, goal).has_value() &&
-                              AnyOccupiedWithin(hits_, goal, o_.inside_probe_m);
-          // ... and a goal that the live map's grid search cannot reach is closed off.
-          const bool closed_off =
-              !hidden && BuildGuidePath({p_, goal}, field_, GuideOptions(0.0)).size() < 2;
-          return fmt::format("{}no progress for {:g} s",
-                             hidden       ? "inside an obstacle seen by the sensors: "
-                             : closed_off ? "no path on the live map (obstacles the sensors "
-                                            "found close it off): "
-                                          : "",
-                             give_up_after_s);
-        }
-        if ((!replanned && t_ - last_progress > o_.replan_after_s) || braking_run == 5) {
-          std::vector<Vec3> rest = {p_};
-          for (const Vec3& q : follow.PointsAhead()) rest.push_back(q);
-          follow = PathFollower(Guide(rest), o_.follow);
-          mpc_.Reset();
-          replanned = true;
-          ++result_.replans;
-        }
-        follow.set_speed_cap(adapter_ && !view_settled_ ? o_.view.look_speed_m_s
-                                                        : std::numeric_limits<double>::infinity());
-        const std::vector<MpcState> ref =
-            follow.Reference(mpc_.options().horizon, mpc_.options().dt);
-        const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
-        ++result_.mpc_solves;
-        a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
-        // A run of failed solves (braking, or kept previous inputs, which run out): re-plan
-        // the leg after 5, track directly from 10 on.
-        if (sol.status == MpcStatus::kBraking) ++result_.mpc_braking;
-        braking_run = sol.status == MpcStatus::kSolved ? 0 : braking_run + 1;
-        if (braking_run >= kTrackAfterBrakes) {
-          // The MPC has found nothing feasible for a while (a gap narrower than its margins):
-          // track the reference directly; the guard below still keeps the radius.
-          a = (kTrackKp * (ref[1].p - p_) + kTrackKd * (ref[1].v - v_))
-                  .cwiseMax(-o_.a_max)
-                  .cwiseMin(o_.a_max);
-          ++result_.direct_tracking;
-        }
-        const bool stuck = t_ - last_progress > o_.replan_after_s + 1.0;
-        a = Guard(a, ref[1].v, sol.status == MpcStatus::kBraking || stuck);
-      }
-      if (adapter_ && dwell_over) {  // the adapted views had their time: back to nominal
-        yaw_goal_ = vp.yaw;
-        view_settled_ = true;
-      } else if (adapter_ && step_ % view_every_ == 0) {
-        const ViewDecision d =
-            adapter_->Update(obstacles_, map_, unexplained_, CameraPose{p_, yaw_, 0.0}, vps, i);
-        yaw_goal_ = d.yaw;
-        view_settled_ = !d.adapted;
-      } else if (!adapter_) {
-        yaw_goal_ = vp.yaw;
-      }
-      Step(a, yaw_goal_);
-      const bool there = (p_ - goal).norm() <= o_.reach_tolerance_m;
-      if (there && arrived_at < 0) arrived_at = t_;
-      dwell_over = dwell_over || (there && adapter_ && t_ - arrived_at >= o_.view.max_dwell_s);
-      if (there && view_settled_ && std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.yaw_tolerance_rad) {
-        return "";
-      }
-    }
   }
 
   SimResult Finish() {
@@ -268,6 +154,8 @@ class Flight {
       result_.view_adapted = adapter_->adapted_decisions();
       result_.view_decision_time_s = adapter_->decision_time_s();
     }
+    result_.static_plans = legs_.static_plans();
+    result_.static_fallbacks = legs_.static_fallbacks();
     if (!std::isfinite(result_.min_clearance_m)) result_.min_clearance_m = 0.0;
     result_.sim_time_s = t_;
     return std::move(result_);
@@ -276,83 +164,200 @@ class Flight {
   const Vec3& position() const { return p_; }
 
  private:
-  // The guide search and the static planner with the UAV's radius, limits and `margin` [m].
-  BsplineOptimizerOptions GuideOptions(double margin) const {
-    BsplineOptimizerOptions bo;
-    bo.uav_radius = o_.uav_radius_m;
-    bo.safety_margin = margin;
-    bo.search.z_max = truth_.wall_height - 0.3;
-    bo.v_max = o_.v_max;
-    bo.a_max = o_.a_max;
-    return bo;
+  static VoxelMapOptions MapOptions(const SimOptions& o) {
+    VoxelMapOptions m = o.map;
+    m.insert_max_range_m = o.sensors.lidar_insert_range_m;
+    return m;
+  }
+  static MpcOptions MpcOpts(const SimOptions& o) {
+    MpcOptions m = o.control.mpc;
+    m.dt = 1.0 / o.control.control_hz;
+    m.map_resolution_m = o.map.resolution_m;
+    return m;
   }
 
-  // The collision-free polyline through `waypoints` on the live map, or the waypoints
-  // themselves when the grid search finds none (the MPC still keeps clear).
-  std::vector<Vec3> Guide(const std::vector<Vec3>& waypoints) {
-    if (waypoints.size() < 2) return waypoints;
-    BsplineOptimizerOptions bo = GuideOptions(o_.guide_margin_m);
-    std::vector<Vec3> guide = BuildGuidePath(waypoints, field_, bo);
-    if (guide.size() < 2) {  // in a tight spot: any path that keeps the radius
-      bo.safety_margin = 0.0;
-      guide = BuildGuidePath(waypoints, field_, bo);
+  // The LiDAR, the depth camera and the down sensor, with their rates in physics steps.
+  void SetUpSensors() {
+    const SimSensorOptions& s = o_.sensors;
+    const double physics_hz = o_.control.physics_hz;
+    lidar_.horizontal_beams = s.lidar_horizontal_beams;
+    lidar_.vertical_beams = s.lidar_vertical_beams;
+    lidar_.noise_std_m = s.lidar_noise_std_m;
+    lidar_every_ = Every(physics_hz, s.lidar_hz);
+    if (s.depth_hz > 0) {
+      depth_ = DepthFromCamera(o_.camera, s.depth_width, s.depth_height);
+      depth_.noise_std_m = s.lidar_noise_std_m;
+      depth_every_ = Every(physics_hz, s.depth_hz);
     }
-    if (guide.size() < 2) return waypoints;
-    if (!o_.static_planner) return guide;
-    // The static planner smooths the guide into a B-spline; the MPC tracks its samples. A
-    // spline that still collides (kFallback) is not flown: the guide polyline is.
-    const StaticPlanResult sp = OptimizeBspline(guide, field_, bo);
-    ++result_.static_plans;
-    if (sp.status != StaticPlanStatus::kOptimized || !sp.trajectory) {
-      ++result_.static_fallbacks;
-      return guide;
+    if (s.down_hz > 0) {
+      down_.hfov_deg = down_.vfov_deg = s.down_fov_deg;
+      down_.width = down_.height = s.down_rays;
+      down_.range_min_m = kDownRangeMin;
+      down_.range_max_m = s.down_range_m;
+      down_.noise_std_m = s.lidar_noise_std_m;
+      down_every_ = Every(physics_hz, s.down_hz);
     }
-    std::vector<Vec3> smooth = sp.trajectory->Sample(o_.static_sample_s);
-    smooth.front() = guide.front();
-    smooth.back() = guide.back();
-    return smooth;
   }
 
-  // Safety layer over the MPC. Within the radius plus a voxel of what the map knows (plus
-  // another voxel when the MPC found nothing feasible or makes no progress): slide out along the
-  // reference direction with its component into the obstacle removed, pushed away along the
-  // distance gradient. Otherwise full braking when the next control period's motion would come that
-  // close.
-  Vec3 Guard(const Vec3& a, const Vec3& ref_velocity, bool mpc_stuck) {
-    const double tc = mpc_.options().dt;
-    const double keep = o_.uav_radius_m + o_.map.resolution_m;
-    Vec3 grad;
-    const double d_now = field_.Distance(p_, &grad);
-    const double recover_below = mpc_stuck ? keep + o_.map.resolution_m : keep;
-    if (d_now < recover_below && grad.norm() > 1e-6) {
-      ++result_.guard_brakes;
-      const Vec3 g = grad.normalized();
-      Vec3 along = ref_velocity;
-      if (along.dot(g) < 0) along -= along.dot(g) * g;
-      const Vec3 slide = along.norm() > 1e-6 ? Vec3(0.3 * along.normalized()) : Vec3::Zero();
-      const Vec3 v_des = slide + 0.2 * g;
-      return ((v_des - v_) / tc).cwiseMax(-o_.a_max).cwiseMin(o_.a_max);
+  // Flies to `goal` along `leg` with viewpoint vps[i]'s yaw as the nominal one.
+  std::string FlyTo(const std::vector<Viewpoint>& vps, size_t i, const Vec3& goal,
+                    std::vector<Vec3> leg, double give_up_after_s) {
+    const Viewpoint& vp = vps[i];
+    yaw_goal_ = vp.yaw;
+    view_settled_ = true;
+    // Before planning a leg that cannot be flown.
+    if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
+    LegState s{goal, give_up_after_s, PathFollower(legs_.Plan(leg), o_.control.follow)};
+    s.last_progress = t_;
+    for (;;) {
+      if (const std::string stop = TimeLimit(); !stop.empty()) return stop;
+      if (step_ % ctrl_every_ == 0) {
+        if (const std::string skip = Control(&s); !skip.empty()) return skip;
+      }
+      SteerYaw(vps, i, s);
+      Step(s.a, yaw_goal_);
+      if (Arrived(vp, &s)) return "";
     }
-    const Vec3 next = p_ + v_ * tc + 0.5 * a * tc * tc;
-    // Where the UAV already stands closer than `keep` (a narrow gap), a move that keeps what
-    // clearance it has (never below the radius plus 2 cm) is allowed: else it could never leave.
-    const double need = std::max(o_.uav_radius_m + 0.02, std::min(keep, d_now - 0.02));
-    if (field_.SegmentFree(p_, next, need)) return a;
-    ++result_.guard_brakes;
-    return BrakingInputs(v_, 1, tc, o_.a_max).front();
+  }
+
+  // The mission's time limit is reached: the reason, and the run marked timed out.
+  std::string MissionTimeOut() {
+    result_.timed_out = true;
+    return fmt::format("mission time limit of {:g} s reached", o_.limits.max_duration_s);
+  }
+
+  // "" while within the simulated and the computation time limits, else the reason to stop.
+  std::string TimeLimit() {
+    if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
+    const double wall_limit = o_.limits.max_wall_time_s;
+    if (wall_limit > 0 && step_ % kWallClockEvery == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() >
+            wall_limit) {
+      result_.timed_out = true;
+      return fmt::format("computation time limit of {:g} s reached", wall_limit);
+    }
+    return "";
+  }
+
+  // One control period: skips a goal inside an obstacle or without progress, re-plans a
+  // stalled leg, and sets s->a from the MPC (or direct tracking) through the guard.
+  std::string Control(LegState* s) {
+    if (AnyOccupiedWithin(hits_, s->goal, o_.uav.radius_m)) {
+      return fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
+                         o_.uav.radius_m);
+    }
+    s->follow.Advance(p_);
+    const double remaining = s->follow.Remaining(p_);
+    if (remaining < s->best - o_.limits.progress_step_m) {
+      s->best = remaining;
+      s->last_progress = t_;
+      s->replanned = false;
+    }
+    if (t_ - s->last_progress > s->give_up_after_s) return GiveUpReason(*s);
+    if ((!s->replanned && t_ - s->last_progress > o_.limits.replan_after_s) ||
+        s->braking_run == kReplanAfterBrakes) {
+      Replan(s);
+    }
+    s->a = ControlInput(s);
+    return "";
+  }
+
+  // Why a leg without progress for give_up_after_s is given up.
+  std::string GiveUpReason(const LegState& s) const {
+    if (s.arrived_at >= 0) {
+      return fmt::format("reached, but position and yaw were not held there together within {:g} s",
+                         s.give_up_after_s);
+    }
+    // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
+    const bool hidden = map_.State(s.goal) != VoxelState::kFree &&
+                        map_.FirstOccupied(p_, s.goal).has_value() &&
+                        AnyOccupiedWithin(hits_, s.goal, o_.limits.inside_probe_m);
+    // ... and a goal that the live map's grid search cannot reach is closed off.
+    const bool closed_off = !hidden && !legs_.Connected(p_, s.goal);
+    return fmt::format("{}no progress for {:g} s",
+                       hidden       ? "inside an obstacle seen by the sensors: "
+                       : closed_off ? "no path on the live map (obstacles the sensors "
+                                      "found close it off): "
+                                    : "",
+                       s.give_up_after_s);
+  }
+
+  // The rest of the leg re-planned on the live map from where the UAV is, the MPC restarted.
+  void Replan(LegState* s) {
+    std::vector<Vec3> rest = {p_};
+    for (const Vec3& q : s->follow.PointsAhead()) rest.push_back(q);
+    s->follow = PathFollower(legs_.Plan(rest), o_.control.follow);
+    mpc_.Reset();
+    s->replanned = true;
+    ++result_.replans;
+  }
+
+  // The MPC's first input toward the follower's reference; direct tracking after a run of
+  // failed solves (a gap narrower than its margins); then the safety guard.
+  Vec3 ControlInput(LegState* s) {
+    s->follow.set_speed_cap(adapter_ && !view_settled_ ? o_.view.look_speed_m_s
+                                                       : std::numeric_limits<double>::infinity());
+    const std::vector<MpcState> ref =
+        s->follow.Reference(mpc_.options().horizon, mpc_.options().dt);
+    const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
+    ++result_.mpc_solves;
+    Vec3 a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
+    if (sol.status == MpcStatus::kBraking) ++result_.mpc_braking;
+    s->braking_run = sol.status == MpcStatus::kSolved ? 0 : s->braking_run + 1;
+    if (s->braking_run >= kTrackAfterBrakes) {
+      // Track the reference directly; the guard below still keeps the radius.
+      const double a_max = o_.uav.a_max_m_s2;
+      a = (kTrackKp * (ref[1].p - p_) + kTrackKd * (ref[1].v - v_))
+              .cwiseMax(-a_max)
+              .cwiseMin(a_max);
+      ++result_.direct_tracking;
+    }
+    const bool stuck = t_ - s->last_progress > o_.limits.replan_after_s + kStuckAfterReplan;
+    const GuardDecision g =
+        GuardInput(field_, {p_, v_, ref[1].v, mpc_.options().dt}, a,
+                   sol.status == MpcStatus::kBraking || stuck, o_.uav, o_.map.resolution_m);
+    if (g.overridden) ++result_.guard_brakes;
+    return g.a;
+  }
+
+  // The yaw to turn toward: the view-angle planner's at its rate, the nominal one without it
+  // or once the dwell at the goal is over.
+  void SteerYaw(const std::vector<Viewpoint>& vps, size_t i, const LegState& s) {
+    if (adapter_ && s.dwell_over) {  // the adapted views had their time: back to nominal
+      yaw_goal_ = vps[i].yaw;
+      view_settled_ = true;
+    } else if (adapter_ && step_ % view_every_ == 0) {
+      const ViewDecision d =
+          adapter_->Update(obstacles_, map_, unexplained_, CameraPose{p_, yaw_, 0.0}, vps, i);
+      yaw_goal_ = d.yaw;
+      view_settled_ = !d.adapted;
+    } else if (!adapter_) {
+      yaw_goal_ = vps[i].yaw;
+    }
+  }
+
+  // Whether the UAV is at the goal with the view settled and the nominal yaw; notes the
+  // arrival and the end of the dwell there.
+  bool Arrived(const Viewpoint& vp, LegState* s) {
+    const bool there = (p_ - s->goal).norm() <= o_.control.reach_tolerance_m;
+    if (there && s->arrived_at < 0) s->arrived_at = t_;
+    s->dwell_over =
+        s->dwell_over || (there && adapter_ && t_ - s->arrived_at >= o_.view.max_dwell_s);
+    return there && view_settled_ &&
+           std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.control.yaw_tolerance_rad;
   }
 
   void Step(const Vec3& a, double yaw_goal) {
     p_ += v_ * phys_dt_ + 0.5 * a * phys_dt_ * phys_dt_;
     v_ += a * phys_dt_;
     const double dyaw = WrapAngle(yaw_goal - yaw_);
-    const double max_step = o_.yaw_rate_max * phys_dt_;
+    const double max_step = o_.uav.yaw_rate_max_rad_s * phys_dt_;
     yaw_ = WrapAngle(yaw_ + std::clamp(dyaw, -max_step, max_step));
     ++step_;
     t_ = step_ * phys_dt_;
     const double c = TrueClearance(truth_, solids_, p_);
     result_.min_clearance_m = std::min(result_.min_clearance_m, c);
-    const bool contact = c < o_.uav_radius_m;
+    const bool contact = c < o_.uav.radius_m;
     if (contact && !in_contact_) ++result_.collisions;
     in_contact_ = contact;
     if (step_ % lidar_every_ == 0) Sense();
@@ -376,7 +381,7 @@ class Flight {
     for (size_t i = 0; i < scan.points.size(); ++i) {
       if (!scan.hit[i]) continue;
       const Vec3i idx = obstacles_.IndexOf(scan.points[i]);
-      hits_.SetLogOdds(idx, 100.0f);
+      hits_.SetLogOdds(idx, kReturnLogOdds);
       // A return the reference map does not explain is dilated by a voxel sideways and
       // downward (not upward, which would close the gap over a box): the sparse beams leave
       // gaps (edges of box tops) that must not look free.
@@ -385,8 +390,8 @@ class Flight {
       for (int dz = -r; dz <= 0; ++dz) {
         for (int dy = -r; dy <= r; ++dy) {
           for (int dx = -r; dx <= r; ++dx) {
-            obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
-            if (!known) unexplained_.SetLogOdds(idx + Vec3i(dx, dy, dz), 100.0f);
+            obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
+            if (!known) unexplained_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
           }
         }
       }
@@ -408,6 +413,7 @@ class Flight {
   VoxelMap hits_;         // sensor returns only (no reference walls): what the sensors revealed
   VoxelMap unexplained_;  // the dilated returns the reference map does not explain
   VoxelMapField field_;
+  LegPlanner legs_;
   MpcController mpc_;
   std::mt19937_64 rng_;                 // LiDAR range noise
   std::optional<ViewAdapter> adapter_;  // absent: nominal yaw
@@ -443,9 +449,9 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   const std::vector<int> at = ViewpointVertices(path, plan.viewpoints);
   std::vector<Unreachable> unreachable;
   size_t n = plan.viewpoints.size();
-  const size_t first = std::min(static_cast<size_t>(options.first_viewpoint), n);
-  if (options.max_viewpoints >= 0) {
-    n = std::min(n, first + static_cast<size_t>(options.max_viewpoints));
+  const size_t first = std::min(static_cast<size_t>(options.limits.first_viewpoint), n);
+  if (options.limits.max_viewpoints >= 0) {
+    n = std::min(n, first + static_cast<size_t>(options.limits.max_viewpoints));
   }
   int prev_vertex = -1;
   if (options.progress) options.progress(0, n - first);
@@ -471,8 +477,8 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   Run& run = r.run;
   run.settings = plan.settings;
-  run.settings["uav"]["radius_m"] = options.uav_radius_m;
-  run.settings["adapt"] = options.adapt;
+  run.settings["uav"]["radius_m"] = options.uav.radius_m;
+  run.settings["adapt"] = options.view.adaptation != ViewAdaptation::kNominal;
   run.settings["sim"] = SimOptionsToJson(options);
   run.plan = plan;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();

@@ -1,92 +1,102 @@
 // The simulator's options: validation and the JSON record written into every run's settings.
+#include "sim/sim_options.h"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "sim/mission.h"
-
 namespace asip {
 
 void ValidateSimOptions(const SimOptions& o) {
-  const double positives[] = {
-      o.physics_hz,    o.control_hz, o.lidar_hz,     o.field_hz,          o.record_hz,
-      o.v_max,         o.a_max,      o.yaw_rate_max, o.reach_tolerance_m, o.yaw_tolerance_rad,
-      o.max_duration_s};
+  const SimSensorOptions& s = o.sensors;
+  const SimControlOptions& c = o.control;
+  const double positives[] = {c.physics_hz,
+                              c.control_hz,
+                              s.lidar_hz,
+                              c.field_hz,
+                              c.record_hz,
+                              o.uav.v_max_m_s,
+                              o.uav.a_max_m_s2,
+                              o.uav.yaw_rate_max_rad_s,
+                              c.reach_tolerance_m,
+                              c.yaw_tolerance_rad,
+                              o.limits.max_duration_s};
   for (double v : positives) {
     if (!(v > 0) || !std::isfinite(v)) {
       throw std::invalid_argument("simulate: rates, limits and tolerances must be positive");
     }
   }
-  if (o.first_viewpoint < 0 || o.max_wall_time_s < 0 || !(o.lidar_noise_std_m >= 0)) {
+  if (o.limits.first_viewpoint < 0 || o.limits.max_wall_time_s < 0 || !(s.lidar_noise_std_m >= 0)) {
     throw std::invalid_argument(
         "simulate: first viewpoint, wall-time limit and noise must not be negative");
   }
-  if (!(o.depth_hz >= 0) || (o.depth_hz > 0 && (o.depth_width <= 0 || o.depth_height <= 0))) {
+  if (!(s.depth_hz >= 0) || (s.depth_hz > 0 && (s.depth_width <= 0 || s.depth_height <= 0))) {
     throw std::invalid_argument(
         "simulate: depth camera rate must not be negative, its size positive");
   }
-  if (!(o.down_hz >= 0) || (o.down_hz > 0 && (o.down_rays <= 0 || !(o.down_fov_deg > 0) ||
-                                              o.down_fov_deg >= 180 || !(o.down_range_m > 0)))) {
+  if (!(s.down_hz >= 0) || (s.down_hz > 0 && (s.down_rays <= 0 || !(s.down_fov_deg > 0) ||
+                                              s.down_fov_deg >= 180 || !(s.down_range_m > 0)))) {
     throw std::invalid_argument(
         "simulate: down sensor rate must not be negative, its rays and range positive, its "
         "field of view in (0, 180) deg");
   }
-  if (o.lidar_horizontal_beams <= 0 || o.lidar_vertical_beams <= 0) {
+  if (s.lidar_horizontal_beams <= 0 || s.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
 }
 
+// The keys are flat (a run's settings.sim, and the --sim-config files made from one), in the
+// order they have always been written.
 nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
+  const SimSensorOptions& s = o.sensors;
+  const SimControlOptions& c = o.control;
+  const SimLimitOptions& l = o.limits;
   nlohmann::ordered_json j;
-  j["physics_hz"] = o.physics_hz;
-  j["control_hz"] = o.control_hz;
-  j["lidar_hz"] = o.lidar_hz;
-  j["field_hz"] = o.field_hz;
-  j["record_hz"] = o.record_hz;
-  j["lidar_horizontal_beams"] = o.lidar_horizontal_beams;
-  j["lidar_vertical_beams"] = o.lidar_vertical_beams;
-  j["depth_hz"] = o.depth_hz;
-  j["depth_width"] = o.depth_width;
-  j["depth_height"] = o.depth_height;
-  j["down_hz"] = o.down_hz;
-  j["down_rays"] = o.down_rays;
-  j["down_fov_deg"] = o.down_fov_deg;
-  j["down_range_m"] = o.down_range_m;
-  j["lidar_insert_range_m"] = o.lidar_insert_range_m;
-  j["uav_radius_m"] = o.uav_radius_m;
-  j["v_max"] = o.v_max;
-  j["a_max"] = o.a_max;
-  j["yaw_rate_max"] = o.yaw_rate_max;
-  j["reach_tolerance_m"] = o.reach_tolerance_m;
-  j["yaw_tolerance_rad"] = o.yaw_tolerance_rad;
-  j["replan_after_s"] = o.replan_after_s;
-  j["give_up_after_s"] = o.give_up_after_s;
-  j["max_duration_s"] = o.max_duration_s;
-  j["first_viewpoint"] = o.first_viewpoint;
-  j["max_viewpoints"] = o.max_viewpoints;
-  j["max_wall_time_s"] = o.max_wall_time_s;
-  j["lidar_noise_std_m"] = o.lidar_noise_std_m;
-  j["noise_seed"] = o.noise_seed;
-  j["adapt"] = o.adapt;
-  j["view_adaptation"] = ToString(EffectiveAdaptation(o));
+  j["physics_hz"] = c.physics_hz;
+  j["control_hz"] = c.control_hz;
+  j["lidar_hz"] = s.lidar_hz;
+  j["field_hz"] = c.field_hz;
+  j["record_hz"] = c.record_hz;
+  j["lidar_horizontal_beams"] = s.lidar_horizontal_beams;
+  j["lidar_vertical_beams"] = s.lidar_vertical_beams;
+  j["depth_hz"] = s.depth_hz;
+  j["depth_width"] = s.depth_width;
+  j["depth_height"] = s.depth_height;
+  j["down_hz"] = s.down_hz;
+  j["down_rays"] = s.down_rays;
+  j["down_fov_deg"] = s.down_fov_deg;
+  j["down_range_m"] = s.down_range_m;
+  j["lidar_insert_range_m"] = s.lidar_insert_range_m;
+  j["uav_radius_m"] = o.uav.radius_m;
+  j["v_max"] = o.uav.v_max_m_s;
+  j["a_max"] = o.uav.a_max_m_s2;
+  j["yaw_rate_max"] = o.uav.yaw_rate_max_rad_s;
+  j["reach_tolerance_m"] = c.reach_tolerance_m;
+  j["yaw_tolerance_rad"] = c.yaw_tolerance_rad;
+  j["replan_after_s"] = l.replan_after_s;
+  j["give_up_after_s"] = l.give_up_after_s;
+  j["max_duration_s"] = l.max_duration_s;
+  j["first_viewpoint"] = l.first_viewpoint;
+  j["max_viewpoints"] = l.max_viewpoints;
+  j["max_wall_time_s"] = l.max_wall_time_s;
+  j["lidar_noise_std_m"] = s.lidar_noise_std_m;
+  j["noise_seed"] = s.noise_seed;
+  j["adapt"] = o.view.adaptation != ViewAdaptation::kNominal;
+  j["view_adaptation"] = ToString(o.view.adaptation);
   j["view"] = ViewAdaptationOptionsToJson(o.view);
   j["cell_size_m"] = o.cell_size_m;
-  j["guide_margin_m"] = o.guide_margin_m;
-  j["static_planner"] = o.static_planner;
-  j["static_sample_s"] = o.static_sample_s;
-  j["mpc"] = {{"horizon", o.mpc.horizon},
-              {"safety_margin", o.mpc.safety_margin},
-              {"obstacle_radius", o.mpc.obstacle_radius},
-              {"position_weight", o.mpc.position_weight},
-              {"velocity_weight", o.mpc.velocity_weight},
-              {"input_weight", o.mpc.input_weight}};
-  j["follow"] = {{"v_ref", o.follow.v_ref}, {"a_ref", o.follow.a_ref}};
+  j["guide_margin_m"] = c.legs.guide_margin_m;
+  j["static_planner"] = c.legs.static_planner;
+  j["static_sample_s"] = c.legs.static_sample_s;
+  j["mpc"] = {{"horizon", c.mpc.horizon},
+              {"safety_margin", c.mpc.safety_margin},
+              {"obstacle_radius", c.mpc.obstacle_radius},
+              {"position_weight", c.mpc.position_weight},
+              {"velocity_weight", c.mpc.velocity_weight},
+              {"input_weight", c.mpc.input_weight}};
+  j["follow"] = {{"v_ref", c.follow.v_ref}, {"a_ref", c.follow.a_ref}};
   j["map"] = VoxelMapOptionsToJson(o.map);
   return j;
-}
-
-ViewAdaptation EffectiveAdaptation(const SimOptions& o) {
-  return o.adapt ? o.view_adaptation : ViewAdaptation::kNominal;
 }
 
 }  // namespace asip

@@ -81,13 +81,13 @@ ViewDecision ViewAdapter::Update(const VoxelMap& map, const VoxelMap& observed,
 
 std::optional<Vec3> ViewAdapter::ShiftedPosition(const VoxelMap& map, const CollisionField& field,
                                                  const Viewpoint& vp, const Vec3& from,
-                                                 double uav_radius) {
+                                                 double uav_radius_m) {
   if (planner_.OpenOccludedCells(vp.id) < options_.min_open_cells) return std::nullopt;
   const Vec3 fwd(std::cos(vp.yaw), std::sin(vp.yaw), 0.0);
   const Vec3 side(-fwd.y(), fwd.x(), 0.0);
   const double step = options_.offset_step_m, lim = options_.max_offset_m;
   const int n = static_cast<int>(std::floor(lim / step + 1e-9));
-  const double keep = uav_radius + options_.offset_clearance_m;
+  const double keep = uav_radius_m + options_.offset_clearance_m;
   std::vector<double> total, occluded;
   double best = options_.planner.min_score;
   std::optional<Vec3> choice;
@@ -96,7 +96,7 @@ std::optional<Vec3> ViewAdapter::ShiftedPosition(const VoxelMap& map, const Coll
       const double off = step * std::hypot(b, s);
       if ((b == 0 && s == 0) || off > lim + 1e-9) continue;
       const Vec3 q = vp.p - fwd * (step * b) + side * (step * s);
-      if (field.Distance(q) < keep || !field.SegmentFree(from, q, uav_radius)) continue;
+      if (field.Distance(q) < keep || !field.SegmentFree(from, q, uav_radius_m)) continue;
       planner_.CandidateScores(map, q, vp.yaw, &total, &occluded);
       const double score = *std::max_element(occluded.begin(), occluded.end());
       // Prefer the smaller shift on ties (within 5 %).

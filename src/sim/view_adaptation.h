@@ -25,7 +25,8 @@ std::string ToString(ViewAdaptation mode);
 ViewAdaptation ParseViewAdaptation(const std::string& text);
 
 struct ViewAdaptationOptions {
-  ViewAngleOptions planner;    ///< scores, candidates, rate, thresholds
+  ViewAdaptation adaptation = ViewAdaptation::kYaw;  ///< what adapts to unforeseen obstacles
+  ViewAngleOptions planner;                          ///< scores, candidates, rate, thresholds
   double max_dwell_s = 4.0;    ///< longest wait at a viewpoint for the adapted views; then the
                                ///< nominal yaw is taken and the viewpoint is done [s]
   double max_offset_m = 1.0;   ///< bound on a position shift from the viewpoint [m]
@@ -38,6 +39,7 @@ struct ViewAdaptationOptions {
   double look_speed_m_s = 0.3;
 };
 
+/// Everything but `adaptation`, which the simulator's record keeps beside it.
 nlohmann::json ViewAdaptationOptionsToJson(const ViewAdaptationOptions& o);
 
 class ViewAdapter {
@@ -62,7 +64,7 @@ class ViewAdapter {
   /// which the most of its still unscanned occluded cells are visible, keeping the clearance in
   /// `field` and a free straight segment from `from`; nullopt when none gains anything.
   std::optional<Vec3> ShiftedPosition(const VoxelMap& map, const CollisionField& field,
-                                      const Viewpoint& vp, const Vec3& from, double uav_radius);
+                                      const Viewpoint& vp, const Vec3& from, double uav_radius_m);
 
   int OpenOccludedCells(int viewpoint) const { return planner_.OpenOccludedCells(viewpoint); }
   const ViewAdaptationOptions& options() const { return options_; }

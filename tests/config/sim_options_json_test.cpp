@@ -35,17 +35,20 @@ Json RoundTrip(const SimOptions& o) {
 // Every field that SimOptionsToJson records, changed from its default.
 SimOptions Modified() {
   SimOptions o;
-  o.physics_hz = 40, o.control_hz = 8, o.lidar_hz = 12, o.field_hz = 4, o.record_hz = 20;
-  o.lidar_horizontal_beams = 120, o.lidar_vertical_beams = 8;
-  o.depth_hz = 2.5, o.depth_width = 16, o.depth_height = 12;
-  o.down_hz = 5, o.down_rays = 6, o.down_fov_deg = 45, o.down_range_m = 6;
-  o.lidar_insert_range_m = 12, o.uav_radius_m = 0.25;
-  o.v_max = 1.5, o.a_max = 2, o.yaw_rate_max = 1.2;
-  o.reach_tolerance_m = 0.25, o.yaw_tolerance_rad = 0.15;
-  o.replan_after_s = 4, o.give_up_after_s = 12, o.max_duration_s = 3600;
-  o.first_viewpoint = 3, o.max_viewpoints = 7, o.max_wall_time_s = 60;
-  o.lidar_noise_std_m = 0.02, o.noise_seed = 18446744073709551615ull;  // the largest seed
-  o.adapt = false;  // recorded as view_adaptation "nominal"
+  o.control.physics_hz = 40, o.control.control_hz = 8, o.sensors.lidar_hz = 12,
+  o.control.field_hz = 4, o.control.record_hz = 20;
+  o.sensors.lidar_horizontal_beams = 120, o.sensors.lidar_vertical_beams = 8;
+  o.sensors.depth_hz = 2.5, o.sensors.depth_width = 16, o.sensors.depth_height = 12;
+  o.sensors.down_hz = 5, o.sensors.down_rays = 6, o.sensors.down_fov_deg = 45,
+  o.sensors.down_range_m = 6;
+  o.sensors.lidar_insert_range_m = 12, o.uav.radius_m = 0.25;
+  o.uav.v_max_m_s = 1.5, o.uav.a_max_m_s2 = 2, o.uav.yaw_rate_max_rad_s = 1.2;
+  o.control.reach_tolerance_m = 0.25, o.control.yaw_tolerance_rad = 0.15;
+  o.limits.replan_after_s = 4, o.limits.give_up_after_s = 12, o.limits.max_duration_s = 3600;
+  o.limits.first_viewpoint = 3, o.limits.max_viewpoints = 7, o.limits.max_wall_time_s = 60;
+  o.sensors.lidar_noise_std_m = 0.02,
+  o.sensors.noise_seed = 18446744073709551615ull;  // the largest seed
+  o.view.adaptation = ViewAdaptation::kNominal;    // recorded as adapt false, "nominal"
   ViewAngleOptions& p = o.view.planner;
   p.score_initial = 2, p.score_occluded = 40, p.score_scanned = 0.1, p.candidates = 180;
   p.update_hz = 4, p.yaw_rate_max = 0.9, p.min_score = 10, p.min_gain = 1.1, p.cell_stride = 3;
@@ -53,11 +56,12 @@ SimOptions Modified() {
   p.scanned_needs_observed = false;
   o.view.max_dwell_s = 3, o.view.max_offset_m = 0.8, o.view.offset_step_m = 0.4;
   o.view.offset_clearance_m = 0.3, o.view.min_open_cells = 4, o.view.look_speed_m_s = 0.4;
-  o.cell_size_m = 0.05, o.guide_margin_m = 0.2, o.static_planner = false;
-  o.static_sample_s = 0.05;
-  o.mpc.horizon = 15, o.mpc.safety_margin = 0.15, o.mpc.obstacle_radius = 2;
-  o.mpc.position_weight = 2, o.mpc.velocity_weight = 0.5, o.mpc.input_weight = 0.2;
-  o.follow.v_ref = 0.8, o.follow.a_ref = 0.5;
+  o.cell_size_m = 0.05, o.control.legs.guide_margin_m = 0.2, o.control.legs.static_planner = false;
+  o.control.legs.static_sample_s = 0.05;
+  o.control.mpc.horizon = 15, o.control.mpc.safety_margin = 0.15, o.control.mpc.obstacle_radius = 2;
+  o.control.mpc.position_weight = 2, o.control.mpc.velocity_weight = 0.5,
+  o.control.mpc.input_weight = 0.2;
+  o.control.follow.v_ref = 0.8, o.control.follow.a_ref = 0.5;
   o.map.resolution_m = 0.2, o.map.prob_hit = 0.8, o.map.prob_miss = 0.3;
   o.map.clamp_min = 0.1, o.map.clamp_max = 0.95, o.map.occupancy_threshold = 0.6;
   o.map.insert_max_range_m = 5, o.map.max_voxels = 1'000'000;
@@ -91,9 +95,9 @@ TEST(SimOptionsJson, ModifiedRoundTripCoversEveryKey) {
   EXPECT_TRUE(same.empty()) << "not changed by Modified(): " << same.front();
   EXPECT_EQ(RoundTrip(o), SimOptionsToJson(o));
   const SimOptions back = SimOptionsFromJson(SimOptionsToJson(o), "cfg.json");
-  EXPECT_EQ(back.noise_seed, 18446744073709551615ull);
-  EXPECT_FALSE(back.adapt);
-  EXPECT_EQ(EffectiveAdaptation(back), ViewAdaptation::kNominal);
+  EXPECT_EQ(back.sensors.noise_seed, 18446744073709551615ull);
+  EXPECT_FALSE(back.view.adaptation != ViewAdaptation::kNominal);
+  EXPECT_EQ(back.view.adaptation, ViewAdaptation::kNominal);
 }
 
 TEST(SimOptionsJson, EveryAdaptationRoundTrips) {
@@ -101,11 +105,10 @@ TEST(SimOptionsJson, EveryAdaptationRoundTrips) {
     for (ViewAdaptation mode :
          {ViewAdaptation::kNominal, ViewAdaptation::kYaw, ViewAdaptation::kYawAndPosition}) {
       SimOptions o;
-      o.adapt = adapt;
-      o.view_adaptation = mode;
+      o.view.adaptation = adapt ? mode : ViewAdaptation::kNominal;
       EXPECT_EQ(RoundTrip(o), SimOptionsToJson(o)) << adapt << " " << ToString(mode);
       const SimOptions back = SimOptionsFromJson(SimOptionsToJson(o), "cfg.json");
-      EXPECT_EQ(EffectiveAdaptation(back), EffectiveAdaptation(o));
+      EXPECT_EQ(back.view.adaptation, o.view.adaptation);
     }
   }
 }
@@ -121,13 +124,13 @@ TEST(SimOptionsJson, NestedKeyOverridesOnlyItself) {
 
 TEST(SimOptionsJson, AbsentKeysKeepTheBase) {
   SimOptions base;
-  base.a_max = 3.0;
-  base.adapt = false;
+  base.uav.a_max_m_s2 = 3.0;
+  base.view.adaptation = ViewAdaptation::kNominal;
   const SimOptions o = SimOptionsFromJson(
       Json::parse(R"({"v_max": 2, "view_adaptation": "yaw+position"})"), "cfg.json", base);
-  EXPECT_EQ(o.v_max, 2.0);
-  EXPECT_EQ(o.a_max, 3.0);
-  EXPECT_EQ(EffectiveAdaptation(o), ViewAdaptation::kYawAndPosition);  // the mode sets adapt
+  EXPECT_EQ(o.uav.v_max_m_s, 2.0);
+  EXPECT_EQ(o.uav.a_max_m_s2, 3.0);
+  EXPECT_EQ(o.view.adaptation, ViewAdaptation::kYawAndPosition);  // the mode sets adapt
 }
 
 TEST(SimOptionsJson, ErrorsNameTheFileAndPath) {
@@ -183,7 +186,7 @@ TEST(SimOptionsJson, ErrorsNameTheFileAndPath) {
 
 TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
   SimOptions base;
-  base.v_max = -1;  // beyond what a file can set
+  base.uav.v_max_m_s = -1;  // beyond what a file can set
   EXPECT_EQ(ErrorOf("{}", base),
             "cfg.json: simulate: rates, limits and tolerances must be positive");
 }

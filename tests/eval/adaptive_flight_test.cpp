@@ -49,8 +49,7 @@ struct Flown {
 
 Flown Fly(const Case& c, ViewAdaptation mode) {
   SimOptions o;
-  o.adapt = mode != ViewAdaptation::kNominal;
-  o.view_adaptation = mode;
+  o.view.adaptation = mode;
   Flown f;
   f.r = RunMission(c.truth, c.plan, o);
   f.m = FillRunMetrics(c.truth, &f.r);
@@ -105,7 +104,7 @@ TEST(ViewAdaptation, NothingHiddenNothingAdapted) {
   scene.start = window.viewpoints.front().p;
   scene.has_start = true;
   SimOptions o;
-  o.view_adaptation = ViewAdaptation::kYaw;
+  o.view.adaptation = ViewAdaptation::kYaw;
   const SimResult r = RunMission(scene, window, o);
   EXPECT_EQ(r.run.visits.size(), window.viewpoints.size());
   EXPECT_GT(r.view_decisions, 50);

@@ -156,14 +156,14 @@ int BoxEntries(const Scene& truth, const std::vector<Vec3>& traj) {
 // with a reason, the mission ends before its time limit.
 SimResult FlyWindow(const Scene& truth, const Plan& plan, int first, int n) {
   SimOptions o;
-  o.first_viewpoint = first;
-  o.max_viewpoints = n;
-  o.max_duration_s = 600.0;
+  o.limits.first_viewpoint = first;
+  o.limits.max_viewpoints = n;
+  o.limits.max_duration_s = 600.0;
   const SimResult r = RunMission(truth, plan, o);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GE(r.min_clearance_m, kRadius);
   EXPECT_FALSE(r.timed_out);
-  EXPECT_LT(r.sim_time_s, o.max_duration_s);
+  EXPECT_LT(r.sim_time_s, o.limits.max_duration_s);
   const int flown = std::min<int>(n, static_cast<int>(plan.viewpoints.size()) - first);
   EXPECT_EQ(static_cast<int>(r.run.visits.size() + r.unreachable.size()), flown);
   for (const Unreachable& u : r.unreachable) EXPECT_FALSE(u.reason.empty()) << u.viewpoint;

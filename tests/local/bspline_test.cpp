@@ -246,10 +246,10 @@ TEST(StaticPlanner, OptimisationMovesPathOutOfObstacle) {
   ASSERT_EQ(r.status, StaticPlanStatus::kOptimized)
       << ToString(r.status) << " attempts " << r.attempts << " clearance " << r.min_clearance;
   ASSERT_TRUE(r.trajectory.has_value());
-  EXPECT_GE(r.min_clearance, o.uav_radius);
+  EXPECT_GE(r.min_clearance, o.uav.radius_m);
   ExpectEndsFixed(*r.trajectory, start, goal);
-  EXPECT_LE(r.trajectory->MaxDerivativeBound(1), o.v_max + 1e-9);
-  EXPECT_LE(r.trajectory->MaxDerivativeBound(2), o.a_max + 1e-9);
+  EXPECT_LE(r.trajectory->MaxDerivativeBound(1), o.uav.v_max_m_s + 1e-9);
+  EXPECT_LE(r.trajectory->MaxDerivativeBound(2), o.uav.a_max_m_s2 + 1e-9);
   // The guide itself collides: the optimisation did the work.
   const double dt = 0.3;
   const UniformBSpline guide(GuideControlPoints({start, goal}, o, nullptr), dt);
@@ -266,18 +266,19 @@ TEST(StaticPlanner, ClusterTrajectoryStaysNearViewpoints) {
   ASSERT_EQ(r.status, StaticPlanStatus::kOptimized);
   ExpectEndsFixed(*r.trajectory, vps.front(), vps.back());
   // Time allocation: within the limits, and not much slower than the trapezoidal profile.
-  EXPECT_LE(r.trajectory->MaxDerivativeBound(1), o.v_max + 1e-9);
-  EXPECT_LE(r.trajectory->MaxDerivativeBound(2), o.a_max + 1e-9);
+  EXPECT_LE(r.trajectory->MaxDerivativeBound(1), o.uav.v_max_m_s + 1e-9);
+  EXPECT_LE(r.trajectory->MaxDerivativeBound(2), o.uav.a_max_m_s2 + 1e-9);
   double length = 0;
   for (size_t i = 1; i < vps.size(); ++i) length += (vps[i] - vps[i - 1]).norm();
-  EXPECT_LT(r.trajectory->duration(), 1.5 * TrapezoidalDuration(length, o.v_max, o.a_max));
+  EXPECT_LT(r.trajectory->duration(),
+            1.5 * TrapezoidalDuration(length, o.uav.v_max_m_s, o.uav.a_max_m_s2));
   // The optimisation never made the cost worse than the guide's control points.
   double dt = 0;
   const Eigen::Matrix3Xd guide = GuideControlPoints(r.guide_path, o, &dt);
   BsplineCostContext ctx;
   ctx.reference = &guide;
   ctx.field = &field;
-  ctx.clearance = o.uav_radius + o.safety_margin;
+  ctx.clearance = o.uav.radius_m + o.safety_margin;
   ctx.interval = dt;
   EXPECT_LE(r.cost.total, TotalCost(guide, ctx, nullptr).total);
   const std::vector<Vec3> samples = r.trajectory->Sample(0.02);

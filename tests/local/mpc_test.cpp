@@ -61,6 +61,7 @@ TEST(Mpc, TracksStraightReference) {
 TEST(Mpc, RespectsInputAndSpeedBoundsAtEveryStep) {
   MpcController mpc;
   const MpcOptions& o = mpc.options();
+  const UavLimits& uav = mpc.uav();
   MpcState x{Vec3(0, 0, 1), Vec3(0, -0.5, 0)};
   std::vector<MpcState> far(o.horizon + 1);
   for (auto& r : far) r.p = Vec3(20, 15, 3);  // far away: the bounds must bind
@@ -70,16 +71,16 @@ TEST(Mpc, RespectsInputAndSpeedBoundsAtEveryStep) {
     ASSERT_EQ(s.status, MpcStatus::kSolved)
         << "step " << step << " " << ToString(s.qp_status) << " " << s.qp_iterations;
     for (int k = 0; k < o.horizon; ++k) {
-      EXPECT_LE(s.a[k].cwiseAbs().maxCoeff(), o.a_max + 1e-12) << step << " " << k;
+      EXPECT_LE(s.a[k].cwiseAbs().maxCoeff(), uav.a_max_m_s2 + 1e-12) << step << " " << k;
     }
     for (int k = 0; k <= o.horizon; ++k) {
-      EXPECT_LE(s.v[k].cwiseAbs().maxCoeff(), o.v_max + 0.01) << step << " " << k;
+      EXPECT_LE(s.v[k].cwiseAbs().maxCoeff(), uav.v_max_m_s + 0.01) << step << " " << k;
     }
     if (step > 0) warm_iterations = std::max(warm_iterations, s.qp_iterations);
     x = Step(x, s.a.front(), o.dt);
-    EXPECT_LE(x.v.norm(), o.v_max * 1.02) << "speed along the motion, step " << step;
+    EXPECT_LE(x.v.norm(), uav.v_max_m_s * 1.02) << "speed along the motion, step " << step;
   }
-  EXPECT_GT(x.v.norm(), 0.9 * o.v_max);  // it does fly at the limit
+  EXPECT_GT(x.v.norm(), 0.9 * uav.v_max_m_s);  // it does fly at the limit
   EXPECT_LT(warm_iterations, o.qp.max_iterations);
 }
 
@@ -88,6 +89,7 @@ TEST(Mpc, StopsBeforeWall) {
   const ShapeField wall({{Vec3(3.0, -3, 0), Vec3(3.2, 3, 3)}}, {}, 0.1);
   MpcController mpc;
   const MpcOptions& o = mpc.options();
+  const UavLimits& uav = mpc.uav();
   MpcState x{Vec3(0, 0, 1), Vec3(0.5, 0, 0)};
   double t = 0;
   int planes = 0;
@@ -99,7 +101,7 @@ TEST(Mpc, StopsBeforeWall) {
         << x.p.transpose() << " v " << x.v.transpose();
     planes = std::max(planes, s.num_planes);
     x = Step(x, s.a.front(), o.dt);
-    ASSERT_GE(wall.Distance(x.p), o.uav_radius) << "step " << step << " at " << x.p.transpose();
+    ASSERT_GE(wall.Distance(x.p), uav.radius_m) << "step " << step << " at " << x.p.transpose();
   }
   EXPECT_GT(planes, 0);
   EXPECT_GT(x.p.x(), 2.0);      // it did approach the wall
@@ -109,7 +111,7 @@ TEST(Mpc, StopsBeforeWall) {
 TEST(Mpc, KeepsPreviousThenBrakesWhenSolvesFail) {
   MpcOptions o;
   o.qp.max_iterations = 1;  // every QP fails
-  MpcController mpc(o);
+  MpcController mpc({}, o);
   MpcState x{Vec3(0, 0, 1), Vec3(1, 0, 0)};
   const auto ref = StraightReference(Vec3(2, 1, 1), Vec3::Zero(), 0, o.horizon, o.dt);
   // No previous solution: brake at a_max along -x until at rest.
@@ -141,18 +143,19 @@ TEST(Mpc, FliesStaticPlanPastObstacles) {
   ASSERT_EQ(plan.status, StaticPlanStatus::kOptimized);
   MpcController mpc;
   const MpcOptions& o = mpc.options();
+  const UavLimits& uav = mpc.uav();
   MpcState x{vps.front(), Vec3::Zero()};
   double min_clearance = 1e9;
   for (double t = 0; t < plan.trajectory->duration() + 2.0; t += o.dt) {
     const MpcSolution s =
         mpc.Solve(x, SampleReference(*plan.trajectory, t, o.horizon, o.dt), field);
     ASSERT_EQ(s.status, MpcStatus::kSolved) << "t = " << t;
-    EXPECT_LE(s.a.front().cwiseAbs().maxCoeff(), o.a_max + 1e-12);
+    EXPECT_LE(s.a.front().cwiseAbs().maxCoeff(), uav.a_max_m_s2 + 1e-12);
     x = Step(x, s.a.front(), o.dt);
-    EXPECT_LE(x.v.norm(), o.v_max + 0.01) << "t = " << t;
+    EXPECT_LE(x.v.norm(), uav.v_max_m_s + 0.01) << "t = " << t;
     min_clearance = std::min(min_clearance, field.Distance(x.p));
   }
-  EXPECT_GE(min_clearance, o.uav_radius);
+  EXPECT_GE(min_clearance, uav.radius_m);
   EXPECT_LT((x.p - vps.back()).norm(), 0.05);
   EXPECT_LT(x.v.norm(), 0.05);
 }
@@ -173,7 +176,7 @@ TEST(Mpc, ReferenceFromSpline) {
 TEST(Mpc, BadInputThrows) {
   MpcOptions o;
   o.horizon = 0;
-  EXPECT_THROW(MpcController{o}, std::invalid_argument);
+  EXPECT_THROW(MpcController(UavLimits{}, o), std::invalid_argument);
   MpcController mpc;
   EXPECT_THROW(mpc.Solve({}, std::vector<MpcState>(3), kEmpty), std::invalid_argument);
 }

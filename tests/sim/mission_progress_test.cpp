@@ -27,7 +27,7 @@ TEST(MissionProgress, CountsEveryViewpointFlownInOrder) {
     plan.path.push_back(v.p);
   }
   SimOptions o;
-  o.max_viewpoints = 3;  // only these count
+  o.limits.max_viewpoints = 3;  // only these count
   std::vector<std::pair<size_t, size_t>> calls;
   o.progress = [&calls](size_t done, size_t total) { calls.emplace_back(done, total); };
   const SimResult r = RunMission(s, plan, o);

@@ -125,7 +125,7 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
       StraightPlan(s.start, {Vp(0, Vec3(6, 3, 2.2), -1.5708), Vp(1, Vec3(6, 3.5, 0.8), -1.5708),
                              Vp(2, Vec3(9, 3, 1.0), 0.0)});
   SimOptions blind;
-  blind.down_hz = 0;
+  blind.sensors.down_hz = 0;
   const SimResult without = RunMission(s, plan, blind);
   EXPECT_GT(without.collisions, 0) << "the scene no longer tests the blind spot";
   const SimResult r = RunMission(s, plan);
@@ -176,10 +176,10 @@ TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
 
 TEST(Mission, BadOptionsThrow) {
   SimOptions o;
-  o.physics_hz = 0;
+  o.control.physics_hz = 0;
   EXPECT_THROW(RunMission(Room(5, 5), Plan{}, o), std::invalid_argument);
   SimOptions down;
-  down.down_fov_deg = 180;
+  down.sensors.down_fov_deg = 180;
   EXPECT_THROW(RunMission(Room(5, 5), Plan{}, down), std::invalid_argument);
 }
 

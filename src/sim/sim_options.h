@@ -1,0 +1,88 @@
+// The mission simulator's options, grouped by concern (the UAV, its sensors, the control loop,
+// the mission's limits, the view adaptation, the live map), and their JSON record.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "local/mpc.h"
+#include "sensing/camera.h"
+#include "sensing/voxel_map.h"
+#include "sim/leg_planner.h"
+#include "sim/map_field.h"
+#include "sim/path_follow.h"
+#include "sim/view_adaptation.h"
+#include "world/uav.h"
+
+namespace asip {
+
+/// The range sensors on the UAV and what their returns do to the live map.
+struct SimSensorOptions {
+  double lidar_hz = 10.0;           ///< LiDAR scans inserted into the map [Hz]
+  int lidar_horizontal_beams = 90;  ///< beams per ring (reduced from the Mid-360's for speed)
+  int lidar_vertical_beams = 16;    ///< rings between the model's elevation limits
+  double depth_hz = 5.0;            ///< depth camera frames into the map; 0: no depth camera [Hz]
+  int depth_width = 32;             ///< depth image columns (rays across the camera's HFOV)
+  int depth_height = 24;            ///< depth image rows (rays across the VFOV)
+  /// Downward range sensor (a small ToF array under the UAV, as on optical-flow modules): the
+  /// LiDAR's lowest ring is 7 degrees below the horizon and the camera looks level, so without
+  /// it a box top under the UAV stays unseen and a descent lands on it. 0: none [Hz]
+  double down_hz = 10.0;
+  int down_rays = 8;                   ///< rays per side of the down sensor's square pattern
+  double down_fov_deg = 60.0;          ///< the down sensor's field of view on each axis [deg]
+  double down_range_m = 8.0;           ///< the down sensor's farthest return [m]
+  double lidar_insert_range_m = 10.0;  ///< returns beyond it are inserted as free up to it [m]
+  double lidar_noise_std_m = 0.0;  ///< std of Gaussian range noise on every sensor's returns [m]
+  uint64_t noise_seed = 1;         ///< seed of the range noise
+};
+
+/// The control loop: its rates, when a viewpoint counts as reached, the leg guides and the
+/// tracking MPC.
+struct SimControlOptions {
+  double physics_hz = 50.0;        ///< double-integrator integration rate [Hz]
+  double control_hz = 10.0;        ///< MPC rate; its step is the MPC dt [Hz]
+  double field_hz = 5.0;           ///< distance window recomputations [Hz]
+  double record_hz = 10.0;         ///< trajectory samples written to the run [Hz]
+  double reach_tolerance_m = 0.3;  ///< a viewpoint is reached within this distance [m]
+  double yaw_tolerance_rad = 0.2;  ///< ... and with the yaw within this of the planned one [rad]
+  LegPlannerOptions legs;          ///< guide paths and their B-splines (ViGO-style)
+  MpcOptions mpc;                  ///< the tracking MPC (its dt is set from control_hz)
+  FollowOptions follow;            ///< the reference along the path
+};
+
+/// When the mission re-plans a leg, skips a viewpoint or stops, and which viewpoints it flies.
+struct SimLimitOptions {
+  double replan_after_s = 3.0;    ///< no progress this long: re-plan the leg on the live map [s]
+  double give_up_after_s = 10.0;  ///< no progress this long: skip the viewpoint [s]
+  double inside_probe_m = 1.0;    ///< a stalled goal with occupied voxels this near is "inside" [m]
+  double progress_step_m = 0.1;   ///< a decrease of the distance left that counts as progress [m]
+  double max_duration_s = 7200.0;  ///< simulated time limit of the whole mission [s]
+  double max_wall_time_s = 0.0;    ///< computation time limit of the mission; 0: none [s]
+  int first_viewpoint = 0;         ///< start at this viewpoint (its leg is searched on the map)
+  int max_viewpoints = -1;         ///< fly only this many viewpoints from there; < 0: all
+};
+
+struct SimOptions {
+  UavLimits uav;               ///< the UAV: collision radius, speed, acceleration, yaw rate
+  SimSensorOptions sensors;    ///< LiDAR, depth camera, down sensor
+  SimControlOptions control;   ///< rates, tolerances, leg guides, MPC
+  SimLimitOptions limits;      ///< re-planning, giving up, time limits, viewpoints flown
+  ViewAdaptationOptions view;  ///< view-angle (and position) adaptation and its planner
+  CameraModel camera;          ///< inspection camera of the view-angle planner (plan's if present)
+  double cell_size_m = 0.1;    ///< target cell size of the view-angle planner's scores [m]
+  MapFieldOptions field;       ///< the live map's distance window
+  VoxelMapOptions map;         ///< the live occupancy map
+  /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
+  /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
+  std::function<void(size_t, size_t)> progress;
+};
+
+/// The record of a run's settings.sim: flat keys, the mode as `adapt` and `view_adaptation`.
+nlohmann::ordered_json SimOptionsToJson(const SimOptions& o);
+
+/// @throws std::invalid_argument for non-positive rates, limits or tolerances, negative
+/// counts, offsets or noise, or bad sensor sizes.
+void ValidateSimOptions(const SimOptions& o);
+
+}  // namespace asip
