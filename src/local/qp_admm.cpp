@@ -119,6 +119,98 @@ class Kkt {
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 
+// The copy of a problem the iterations run on: bounds clamped to +-kQpInfinity, the ball rows
+// left to the ball projection, then equilibrated.
+struct ScaledQp {
+  QpProblem p;
+  Scaling sc;
+  std::vector<bool> in_ball;  // rows of the problem that belong to a ball
+  Eigen::VectorXd d_inv, e_inv;
+};
+
+ScaledQp Scale(const QpProblem& problem, int scaling_iterations) {
+  ScaledQp s;
+  s.p = problem;
+  s.p.l = s.p.l.cwiseMax(-kQpInfinity);
+  s.p.u = s.p.u.cwiseMin(kQpInfinity);
+  s.in_ball = BallRows(problem);
+  for (const QpBall& b : s.p.balls) {  // the box projection leaves ball rows alone
+    s.p.l.segment(b.row, b.size).setConstant(-kQpInfinity);
+    s.p.u.segment(b.row, b.size).setConstant(kQpInfinity);
+  }
+  s.sc = Equilibrate(&s.p, scaling_iterations);
+  s.d_inv = s.sc.d.cwiseInverse();
+  s.e_inv = s.sc.e.cwiseInverse();
+  return s;
+}
+
+// Per-row factors of rho: a free row barely penalised, an equality row rho_equality_scale.
+Eigen::VectorXd RhoScale(const ScaledQp& s, const QpOptions& o) {
+  const Eigen::VectorXd& l = s.p.l;
+  const Eigen::VectorXd& u = s.p.u;
+  Eigen::VectorXd rho_scale(s.p.A.rows());
+  for (Eigen::Index i = 0; i < rho_scale.size(); ++i) {
+    if (s.in_ball[i]) {
+      rho_scale[i] = 1.0;
+    } else if (Infinite(l[i]) && Infinite(u[i])) {
+      rho_scale[i] = kRhoMin / o.rho;
+    } else if (u[i] - l[i] < 1e-9) {
+      rho_scale[i] = o.rho_equality_scale;
+    } else {
+      rho_scale[i] = 1.0;
+    }
+  }
+  return rho_scale;
+}
+
+Eigen::VectorXd RhoVector(double rho, const Eigen::VectorXd& rho_scale) {
+  return (rho * rho_scale).cwiseMax(kRhoMin).cwiseMin(kRhoMax);
+}
+
+// Each ball's rows of v projected onto the ball.
+void ProjectBalls(const std::vector<QpBall>& balls, Eigen::VectorXd* v) {
+  for (const QpBall& b : balls) {
+    auto seg = v->segment(b.row, b.size);
+    const double norm = (seg - b.centre).norm();
+    if (norm > b.radius) seg = b.centre + (seg - b.centre) * (b.radius / norm);
+  }
+}
+
+// Primal and dual residuals of the unscaled problem, with the scales of the relative tests.
+struct Residuals {
+  double primal = 0.0, dual = 0.0, primal_scale = 0.0, dual_scale = 0.0;
+};
+
+Residuals ComputeResiduals(const ScaledQp& s, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                           const Eigen::VectorXd& ax, const Eigen::VectorXd& z, double q_norm) {
+  const QpProblem& p = s.p;
+  const Eigen::VectorXd px = p.P * x;
+  const Eigen::VectorXd aty = p.A.transpose() * y;
+  Residuals r;
+  r.primal = InfNorm(s.e_inv.cwiseProduct(ax - z));
+  r.dual = InfNorm(s.d_inv.cwiseProduct(px + p.q + aty)) / s.sc.c;
+  r.primal_scale = std::max(InfNorm(s.e_inv.cwiseProduct(ax)), InfNorm(s.e_inv.cwiseProduct(z)));
+  r.dual_scale = std::max({InfNorm(s.d_inv.cwiseProduct(px)) / s.sc.c,
+                           InfNorm(s.d_inv.cwiseProduct(aty)) / s.sc.c, q_norm});
+  return r;
+}
+
+// The rho that balances the relative residuals, within [kRhoMin, kRhoMax].
+double BalancedRho(double rho, const Residuals& res) {
+  const double ratio = (res.primal / std::max(res.primal_scale, kTiny)) /
+                       std::max(res.dual / std::max(res.dual_scale, kTiny), kTiny);
+  return std::clamp(rho * std::sqrt(ratio), kRhoMin, kRhoMax);
+}
+
+// The iterates in the problem's own scaling, and the objective there.
+void Unscale(const QpProblem& problem, const ScaledQp& s, const Eigen::VectorXd& x,
+             const Eigen::VectorXd& y, const Eigen::VectorXd& z, QpResult* r) {
+  r->x = s.sc.d.cwiseProduct(x);
+  r->y = s.sc.e.cwiseProduct(y) / s.sc.c;
+  r->z = s.e_inv.cwiseProduct(z);
+  r->objective = 0.5 * r->x.dot(problem.P * r->x) + problem.q.dot(r->x);
+}
+
 }  // namespace
 
 QpResult SolveQp(const QpProblem& problem, const QpOptions& o, const QpWarmStart& warm) {
@@ -130,59 +222,28 @@ QpResult SolveQp(const QpProblem& problem, const QpOptions& o, const QpWarmStart
   Validate(problem, o);
   const auto n = problem.P.rows();
   const auto m = problem.A.rows();
-
-  // The scaled copy the iterations run on; bounds clamped to +-kQpInfinity.
-  QpProblem p = problem;
-  p.l = p.l.cwiseMax(-kQpInfinity);
-  p.u = p.u.cwiseMin(kQpInfinity);
-  const std::vector<bool> in_ball = BallRows(problem);
-  for (const QpBall& b : p.balls) {  // the box projection leaves ball rows alone
-    p.l.segment(b.row, b.size).setConstant(-kQpInfinity);
-    p.u.segment(b.row, b.size).setConstant(kQpInfinity);
-  }
-  const Scaling sc = Equilibrate(&p, o.scaling_iterations);
-  const Eigen::VectorXd d_inv = sc.d.cwiseInverse();
-  const Eigen::VectorXd e_inv = sc.e.cwiseInverse();
-  const Eigen::VectorXd& l = p.l;
-  const Eigen::VectorXd& u = p.u;
-
-  Eigen::VectorXd rho_scale(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    if (in_ball[i]) {
-      rho_scale[i] = 1.0;
-    } else if (Infinite(l[i]) && Infinite(u[i])) {
-      rho_scale[i] = kRhoMin / o.rho;  // a free row: barely penalised
-    } else if (u[i] - l[i] < 1e-9) {
-      rho_scale[i] = o.rho_equality_scale;
-    } else {
-      rho_scale[i] = 1.0;
-    }
-  }
+  const ScaledQp s = Scale(problem, o.scaling_iterations);
+  const QpProblem& p = s.p;
+  const Scaling& sc = s.sc;
+  const Eigen::VectorXd rho_scale = RhoScale(s, o);
   double rho = o.rho;
-  Eigen::VectorXd rho_vec = (rho * rho_scale).cwiseMax(kRhoMin).cwiseMin(kRhoMax);
+  Eigen::VectorXd rho_vec = RhoVector(rho, rho_scale);
 
   QpResult r;
   Eigen::VectorXd x =
-      warm.x.size() == n ? Eigen::VectorXd(d_inv.cwiseProduct(warm.x)) : Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd y = warm.y.size() == m ? Eigen::VectorXd(sc.c * e_inv.cwiseProduct(warm.y))
+      warm.x.size() == n ? Eigen::VectorXd(s.d_inv.cwiseProduct(warm.x)) : Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd y = warm.y.size() == m ? Eigen::VectorXd(sc.c * s.e_inv.cwiseProduct(warm.y))
                                          : Eigen::VectorXd::Zero(m);
   Eigen::VectorXd ax = p.A * x;
-  Eigen::VectorXd z = ax.cwiseMax(l).cwiseMin(u);
-  auto project_balls = [&p](Eigen::VectorXd* v) {
-    for (const QpBall& b : p.balls) {
-      auto seg = v->segment(b.row, b.size);
-      const double norm = (seg - b.centre).norm();
-      if (norm > b.radius) seg = b.centre + (seg - b.centre) * (b.radius / norm);
-    }
-  };
-  project_balls(&z);
+  Eigen::VectorXd z = ax.cwiseMax(p.l).cwiseMin(p.u);
+  ProjectBalls(p.balls, &z);
 
   Kkt kkt(p, o.sigma);
   kkt.Factorise(rho_vec);
   r.factorisations = 1;
 
-  Eigen::VectorXd rhs(n), x_prev(n), y_prev(m), z_tilde(m), z_relaxed(m), px(n), aty(n);
-  const double q_norm = InfNorm(d_inv.cwiseProduct(p.q)) / sc.c;
+  Eigen::VectorXd rhs(n), x_prev(n), y_prev(m), z_tilde(m), z_relaxed(m);
+  const double q_norm = InfNorm(s.d_inv.cwiseProduct(p.q)) / sc.c;
   r.status = QpStatus::kMaxIterations;
   int k = 0;
   for (k = 1; k <= o.max_iterations; ++k) {
@@ -195,54 +256,42 @@ QpResult SolveQp(const QpProblem& problem, const QpOptions& o, const QpWarmStart
     x = o.alpha * rhs + (1.0 - o.alpha) * x_prev;
     ax = o.alpha * z_tilde + (1.0 - o.alpha) * ax;
     z_relaxed = o.alpha * z_tilde + (1.0 - o.alpha) * z;
-    z = (z_relaxed + y.cwiseQuotient(rho_vec)).cwiseMax(l).cwiseMin(u);
-    project_balls(&z);
+    z = (z_relaxed + y.cwiseQuotient(rho_vec)).cwiseMax(p.l).cwiseMin(p.u);
+    ProjectBalls(p.balls, &z);
     y += rho_vec.cwiseProduct(z_relaxed - z);
 
     const bool last = k == o.max_iterations;
     if (k % o.check_interval != 0 && !last) continue;
-    // Residuals of the unscaled problem.
-    px.noalias() = p.P * x;
-    aty.noalias() = p.A.transpose() * y;
-    const double prim = InfNorm(e_inv.cwiseProduct(ax - z));
-    const double dual = InfNorm(d_inv.cwiseProduct(px + p.q + aty)) / sc.c;
-    const double prim_scale =
-        std::max(InfNorm(e_inv.cwiseProduct(ax)), InfNorm(e_inv.cwiseProduct(z)));
-    const double dual_scale = std::max(
-        {InfNorm(d_inv.cwiseProduct(px)) / sc.c, InfNorm(d_inv.cwiseProduct(aty)) / sc.c, q_norm});
-    r.primal_residual = prim;
-    r.dual_residual = dual;
-    if (prim <= o.eps_abs + o.eps_rel * prim_scale && dual <= o.eps_abs + o.eps_rel * dual_scale) {
+    const Residuals res = ComputeResiduals(s, x, y, ax, z, q_norm);
+    r.primal_residual = res.primal;
+    r.dual_residual = res.dual;
+    if (res.primal <= o.eps_abs + o.eps_rel * res.primal_scale &&
+        res.dual <= o.eps_abs + o.eps_rel * res.dual_scale) {
       r.status = QpStatus::kSolved;
       break;
     }
-    if (m > 0 && PrimalInfeasible(problem, in_ball, sc.e.cwiseProduct(y - y_prev) / sc.c,
+    if (m > 0 && PrimalInfeasible(problem, s.in_ball, sc.e.cwiseProduct(y - y_prev) / sc.c,
                                   o.eps_primal_infeasible)) {
       r.status = QpStatus::kPrimalInfeasible;
       break;
     }
-    if (DualInfeasible(problem, in_ball, sc.d.cwiseProduct(x - x_prev), o.eps_dual_infeasible)) {
+    if (DualInfeasible(problem, s.in_ball, sc.d.cwiseProduct(x - x_prev), o.eps_dual_infeasible)) {
       r.status = QpStatus::kDualInfeasible;
       break;
     }
     if (o.adaptive_rho && m > 0 && k % o.adaptive_rho_interval == 0) {
-      const double ratio = (prim / std::max(prim_scale, kTiny)) /
-                           std::max(dual / std::max(dual_scale, kTiny), kTiny);
-      const double rho_new = std::clamp(rho * std::sqrt(ratio), kRhoMin, kRhoMax);
+      const double rho_new = BalancedRho(rho, res);
       if (rho_new > rho * o.adaptive_rho_tolerance || rho_new < rho / o.adaptive_rho_tolerance) {
         rho = rho_new;
-        rho_vec = (rho * rho_scale).cwiseMax(kRhoMin).cwiseMin(kRhoMax);
+        rho_vec = RhoVector(rho, rho_scale);
         kkt.Factorise(rho_vec);
         ++r.factorisations;
       }
     }
   }
   r.iterations = std::min(k, o.max_iterations);
-  r.x = sc.d.cwiseProduct(x);
-  r.y = sc.e.cwiseProduct(y) / sc.c;
-  r.z = e_inv.cwiseProduct(z);
-  r.objective = 0.5 * r.x.dot(problem.P * r.x) + problem.q.dot(r.x);
   r.rho = rho;
+  Unscale(problem, s, x, y, z, &r);
   return r;
 }
 

@@ -12,10 +12,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "sensing/depth_camera.h"
-#include "sensing/lidar.h"
-#include "sensing/voxel_map.h"
 #include "sim/leg_planner.h"
+#include "sim/live_maps.h"
 #include "sim/safety_guard.h"
 
 namespace asip {
@@ -56,15 +54,6 @@ constexpr double kTrackKp = 2.0, kTrackKd = 1.5;
 constexpr double kStuckAfterReplan = 1.0;
 // The wall clock is read every this many physics steps [1].
 constexpr int kWallClockEvery = 500;
-// The down sensor's nearest return [m].
-constexpr double kDownRangeMin = 0.05;
-// Log-odds written into the obstacle maps for a sensor return: occupied for good [1].
-constexpr float kReturnLogOdds = 100.0f;
-
-int Every(double base_hz, double hz) {
-  return std::max(1, static_cast<int>(std::lround(base_hz / hz)));
-}
-
 }  // namespace
 
 double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p) {
@@ -96,34 +85,23 @@ class Flight {
   Flight(const Scene& truth, const SimOptions& o)
       : truth_(truth),
         o_(o),
-        world_(BuildSensorWorld(truth, WorldKind::kTrue)),
         solids_(truth),
-        map_(MakeSceneMap(truth, MapOptions(o))),
-        obstacles_(MakeSceneMap(truth, MapOptions(o))),
-        hits_(MakeSceneMap(truth, MapOptions(o))),
-        unexplained_(MakeSceneMap(truth, MapOptions(o))),
-        field_(truth, obstacles_, o.field),
+        maps_(truth, o),
+        field_(maps_.field()),
         legs_(field_, o.uav, truth.wall_height, o.control.legs),
         mpc_(o.uav, MpcOpts(o)),
-        rng_(o.sensors.noise_seed),
         wall_start_(std::chrono::steady_clock::now()) {
-    map_.SeedFromScene(truth);
-    obstacles_.SeedFromScene(truth);
-    SetUpSensors();
     const SimControlOptions& c = o.control;
     phys_dt_ = 1.0 / c.physics_hz;
-    ctrl_every_ = Every(c.physics_hz, c.control_hz);
-    field_every_ = Every(c.physics_hz, c.field_hz);
-    record_every_ = Every(c.physics_hz, c.record_hz);
+    ctrl_every_ = StepsPer(c.physics_hz, c.control_hz);
+    record_every_ = StepsPer(c.physics_hz, c.record_hz);
     p_ = StartOf(truth);
     if (o.view.adaptation != ViewAdaptation::kNominal) {
       adapter_.emplace(truth, o.camera, o.cell_size_m, o.view);
-      view_every_ = Every(c.physics_hz, o.view.planner.update_hz);
+      view_every_ = StepsPer(c.physics_hz, o.view.planner.update_hz);
     }
     result_.min_clearance_m = std::numeric_limits<double>::infinity();
-    Sense();
-    if (down_every_ > 0) SenseDown();
-    field_.Update(p_);
+    maps_.Start(p_, yaw_);
     Record();
   }
 
@@ -138,7 +116,7 @@ class Flight {
     if (adapter_ && o_.view.adaptation == ViewAdaptation::kYawAndPosition) {
       // Beyond the paper: step sideways or back, within max_offset_m, to see past the obstacle.
       const std::optional<Vec3> q =
-          adapter_->ShiftedPosition(obstacles_, field_, vp, p_, o_.uav.radius_m);
+          adapter_->ShiftedPosition(maps_.obstacles(), field_, vp, p_, o_.uav.radius_m);
       if (q) {
         ++result_.position_shifts;
         FlyTo(vps, i, *q, {p_, *q}, o_.limits.replan_after_s);  // best effort: no visit, no skip
@@ -164,39 +142,11 @@ class Flight {
   const Vec3& position() const { return p_; }
 
  private:
-  static VoxelMapOptions MapOptions(const SimOptions& o) {
-    VoxelMapOptions m = o.map;
-    m.insert_max_range_m = o.sensors.lidar_insert_range_m;
-    return m;
-  }
   static MpcOptions MpcOpts(const SimOptions& o) {
     MpcOptions m = o.control.mpc;
     m.dt = 1.0 / o.control.control_hz;
     m.map_resolution_m = o.map.resolution_m;
     return m;
-  }
-
-  // The LiDAR, the depth camera and the down sensor, with their rates in physics steps.
-  void SetUpSensors() {
-    const SimSensorOptions& s = o_.sensors;
-    const double physics_hz = o_.control.physics_hz;
-    lidar_.horizontal_beams = s.lidar_horizontal_beams;
-    lidar_.vertical_beams = s.lidar_vertical_beams;
-    lidar_.noise_std_m = s.lidar_noise_std_m;
-    lidar_every_ = Every(physics_hz, s.lidar_hz);
-    if (s.depth_hz > 0) {
-      depth_ = DepthFromCamera(o_.camera, s.depth_width, s.depth_height);
-      depth_.noise_std_m = s.lidar_noise_std_m;
-      depth_every_ = Every(physics_hz, s.depth_hz);
-    }
-    if (s.down_hz > 0) {
-      down_.hfov_deg = down_.vfov_deg = s.down_fov_deg;
-      down_.width = down_.height = s.down_rays;
-      down_.range_min_m = kDownRangeMin;
-      down_.range_max_m = s.down_range_m;
-      down_.noise_std_m = s.lidar_noise_std_m;
-      down_every_ = Every(physics_hz, s.down_hz);
-    }
   }
 
   // Flies to `goal` along `leg` with viewpoint vps[i]'s yaw as the nominal one.
@@ -242,7 +192,7 @@ class Flight {
   // One control period: skips a goal inside an obstacle or without progress, re-plans a
   // stalled leg, and sets s->a from the MPC (or direct tracking) through the guard.
   std::string Control(LegState* s) {
-    if (AnyOccupiedWithin(hits_, s->goal, o_.uav.radius_m)) {
+    if (AnyOccupiedWithin(maps_.hits(), s->goal, o_.uav.radius_m)) {
       return fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
                          o_.uav.radius_m);
     }
@@ -269,9 +219,9 @@ class Flight {
                          s.give_up_after_s);
     }
     // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
-    const bool hidden = map_.State(s.goal) != VoxelState::kFree &&
-                        map_.FirstOccupied(p_, s.goal).has_value() &&
-                        AnyOccupiedWithin(hits_, s.goal, o_.limits.inside_probe_m);
+    const bool hidden = maps_.map().State(s.goal) != VoxelState::kFree &&
+                        maps_.map().FirstOccupied(p_, s.goal).has_value() &&
+                        AnyOccupiedWithin(maps_.hits(), s.goal, o_.limits.inside_probe_m);
     // ... and a goal that the live map's grid search cannot reach is closed off.
     const bool closed_off = !hidden && !legs_.Connected(p_, s.goal);
     return fmt::format("{}no progress for {:g} s",
@@ -327,8 +277,8 @@ class Flight {
       yaw_goal_ = vps[i].yaw;
       view_settled_ = true;
     } else if (adapter_ && step_ % view_every_ == 0) {
-      const ViewDecision d =
-          adapter_->Update(obstacles_, map_, unexplained_, CameraPose{p_, yaw_, 0.0}, vps, i);
+      const ViewDecision d = adapter_->Update(maps_.obstacles(), maps_.map(), maps_.unexplained(),
+                                              CameraPose{p_, yaw_, 0.0}, vps, i);
       yaw_goal_ = d.yaw;
       view_settled_ = !d.adapted;
     } else if (!adapter_) {
@@ -347,6 +297,8 @@ class Flight {
            std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.control.yaw_tolerance_rad;
   }
 
+  // One physics step: the double integrator under `a`, the yaw rate limit toward yaw_goal,
+  // the true clearance and collisions, the sensors and maps, the trajectory record.
   void Step(const Vec3& a, double yaw_goal) {
     p_ += v_ * phys_dt_ + 0.5 * a * phys_dt_ * phys_dt_;
     v_ += a * phys_dt_;
@@ -360,69 +312,27 @@ class Flight {
     const bool contact = c < o_.uav.radius_m;
     if (contact && !in_contact_) ++result_.collisions;
     in_contact_ = contact;
-    if (step_ % lidar_every_ == 0) Sense();
-    if (depth_every_ > 0 && step_ % depth_every_ == 0) SenseDepth();
-    if (down_every_ > 0 && step_ % down_every_ == 0) SenseDown();
-    if (step_ % field_every_ == 0) field_.Update(p_);
+    maps_.Update(step_, p_, yaw_);
     if (step_ % record_every_ == 0) Record();
   }
 
-  // One scan into the live map; its returns also into the obstacle map, where they stay: a
-  // static world's surfaces are not erased by later rays grazing past them.
-  void Sense() { Insert(SimulateLidar(world_, CameraPose{p_, yaw_, 0.0}, lidar_, &rng_)); }
-  void SenseDepth() { Insert(SimulateDepth(world_, CameraPose{p_, yaw_, 0.0}, depth_, &rng_)); }
-  void SenseDown() {
-    Insert(SimulateDepth(world_, CameraPose{p_, yaw_, -0.5 * kPi}, down_, &rng_));
-  }
-
-  // A scan into the live map; its returns also into the obstacle map.
-  void Insert(const Scan& scan) {
-    map_.InsertScan(scan);
-    for (size_t i = 0; i < scan.points.size(); ++i) {
-      if (!scan.hit[i]) continue;
-      const Vec3i idx = obstacles_.IndexOf(scan.points[i]);
-      hits_.SetLogOdds(idx, kReturnLogOdds);
-      // A return the reference map does not explain is dilated by a voxel sideways and
-      // downward (not upward, which would close the gap over a box): the sparse beams leave
-      // gaps (edges of box tops) that must not look free.
-      const bool known = field_.ReferenceDistance(scan.points[i]) < o_.map.resolution_m;
-      const int r = known ? 0 : 1;
-      for (int dz = -r; dz <= 0; ++dz) {
-        for (int dy = -r; dy <= r; ++dy) {
-          for (int dx = -r; dx <= r; ++dx) {
-            obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
-            if (!known) unexplained_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
-          }
-        }
-      }
-    }
-  }
+  // A trajectory sample of the run.
   void Record() { result_.run.trajectory.push_back({t_, p_, v_, yaw_}); }
 
   const Scene& truth_;
   const SimOptions& o_;
-  RayCaster world_;
   Solids solids_;
-  LidarModel lidar_;
-  DepthCameraModel depth_;
-  int depth_every_ = 0;  // 0: no depth camera
-  DepthCameraModel down_;
-  int down_every_ = 0;    // 0: no down sensor
-  VoxelMap map_;          // log-odds map of the range sensors (SPEC section 6)
-  VoxelMap obstacles_;    // reference walls and every sensor return so far: what the planners avoid
-  VoxelMap hits_;         // sensor returns only (no reference walls): what the sensors revealed
-  VoxelMap unexplained_;  // the dilated returns the reference map does not explain
-  VoxelMapField field_;
+  LiveMaps maps_;
+  const VoxelMapField& field_;  // maps_'s
   LegPlanner legs_;
   MpcController mpc_;
-  std::mt19937_64 rng_;                 // LiDAR range noise
   std::optional<ViewAdapter> adapter_;  // absent: nominal yaw
   int view_every_ = 10;
   double yaw_goal_ = 0.0;
   bool view_settled_ = true;  // the last view decision kept the nominal yaw
   std::chrono::steady_clock::time_point wall_start_;
   double phys_dt_ = 0.02;
-  int ctrl_every_ = 5, lidar_every_ = 5, field_every_ = 10, record_every_ = 5;
+  int ctrl_every_ = 5, record_every_ = 5;
   int64_t step_ = 0;
   double t_ = 0.0;
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero();
@@ -433,10 +343,11 @@ class Flight {
 
 }  // namespace
 
-SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& given) {
-  ValidateSimOptions(given);
-  const auto wall_start = std::chrono::steady_clock::now();
-  // The view-angle planner scores the plan's own cells with the plan's camera.
+namespace {
+
+// The options flown with: the view-angle planner scores the plan's own cells with the plan's
+// camera.
+SimOptions WithPlanCamera(const SimOptions& given, const Plan& plan) {
   SimOptions options = given;
   if (plan.settings.contains("camera") && plan.settings.at("camera").is_object()) {
     options.camera = CameraFromJson(plan.settings.at("camera"), options.camera);
@@ -444,8 +355,37 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   if (plan.settings.contains("cell_size_m") && plan.settings.at("cell_size_m").is_number()) {
     options.cell_size_m = plan.settings.at("cell_size_m").get<double>();
   }
+  return options;
+}
+
+// The run's settings (the plan's, the UAV radius, the mode, "sim"), its plan and the metrics
+// the simulator knows itself.
+void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
+  Run& run = r->run;
+  run.settings = plan.settings;
+  run.settings["uav"]["radius_m"] = options.uav.radius_m;
+  run.settings["adapt"] = options.view.adaptation != ViewAdaptation::kNominal;
+  run.settings["sim"] = SimOptionsToJson(options);
+  run.plan = plan;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Unreachable& u : r->unreachable) {
+    list.push_back({{"id", u.viewpoint}, {"reason", u.reason}});
+  }
+  run.metrics["duration_s"] = r->sim_time_s;
+  run.metrics["collisions"] = r->collisions;
+  run.metrics["min_clearance_m"] = r->min_clearance_m;
+  run.metrics["unreachable_viewpoints"] = list;
+  run.metrics["wall_time_s"] = r->wall_time_s;
+}
+
+}  // namespace
+
+SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& given) {
+  ValidateSimOptions(given);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const SimOptions options = WithPlanCamera(given, plan);
   Flight flight(truth, options);
-  std::vector<Vec3> path = plan.path;
+  const std::vector<Vec3>& path = plan.path;
   const std::vector<int> at = ViewpointVertices(path, plan.viewpoints);
   std::vector<Unreachable> unreachable;
   size_t n = plan.viewpoints.size();
@@ -461,7 +401,7 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
     if (i == first && first > 0) {  // not from the plan's start: a leg searched on the map
       leg.push_back(vp.p);
       prev_vertex = at[i];
-    } else if (at[i] >= 0) {
+    } else if (at[i] >= 0) {  // along the plan's path from the previous viewpoint's vertex
       for (int j = std::max(prev_vertex + 1, 0); j <= at[i]; ++j) leg.push_back(path[j]);
       prev_vertex = at[i];
     } else {
@@ -475,20 +415,7 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   r.unreachable = std::move(unreachable);
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  Run& run = r.run;
-  run.settings = plan.settings;
-  run.settings["uav"]["radius_m"] = options.uav.radius_m;
-  run.settings["adapt"] = options.view.adaptation != ViewAdaptation::kNominal;
-  run.settings["sim"] = SimOptionsToJson(options);
-  run.plan = plan;
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const Unreachable& u : r.unreachable)
-    list.push_back({{"id", u.viewpoint}, {"reason", u.reason}});
-  run.metrics["duration_s"] = r.sim_time_s;
-  run.metrics["collisions"] = r.collisions;
-  run.metrics["min_clearance_m"] = r.min_clearance_m;
-  run.metrics["unreachable_viewpoints"] = list;
-  run.metrics["wall_time_s"] = r.wall_time_s;
+  RecordRun(plan, options, &r);
   return r;
 }
 
