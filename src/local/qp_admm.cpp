@@ -181,11 +181,15 @@ struct Residuals {
   double primal = 0.0, dual = 0.0, primal_scale = 0.0, dual_scale = 0.0;
 };
 
+// `px` and `aty` are work vectors (P x and A' y on return).
 Residuals ComputeResiduals(const ScaledQp& s, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                           const Eigen::VectorXd& ax, const Eigen::VectorXd& z, double q_norm) {
+                           const Eigen::VectorXd& ax, const Eigen::VectorXd& z, double q_norm,
+                           Eigen::VectorXd* px_work, Eigen::VectorXd* aty_work) {
   const QpProblem& p = s.p;
-  const Eigen::VectorXd px = p.P * x;
-  const Eigen::VectorXd aty = p.A.transpose() * y;
+  Eigen::VectorXd& px = *px_work;
+  Eigen::VectorXd& aty = *aty_work;
+  px.noalias() = p.P * x;
+  aty.noalias() = p.A.transpose() * y;
   Residuals r;
   r.primal = InfNorm(s.e_inv.cwiseProduct(ax - z));
   r.dual = InfNorm(s.d_inv.cwiseProduct(px + p.q + aty)) / s.sc.c;
@@ -242,7 +246,7 @@ QpResult SolveQp(const QpProblem& problem, const QpOptions& o, const QpWarmStart
   kkt.Factorise(rho_vec);
   r.factorisations = 1;
 
-  Eigen::VectorXd rhs(n), x_prev(n), y_prev(m), z_tilde(m), z_relaxed(m);
+  Eigen::VectorXd rhs(n), x_prev(n), y_prev(m), z_tilde(m), z_relaxed(m), px(n), aty(n);
   const double q_norm = InfNorm(s.d_inv.cwiseProduct(p.q)) / sc.c;
   r.status = QpStatus::kMaxIterations;
   int k = 0;
@@ -262,7 +266,7 @@ QpResult SolveQp(const QpProblem& problem, const QpOptions& o, const QpWarmStart
 
     const bool last = k == o.max_iterations;
     if (k % o.check_interval != 0 && !last) continue;
-    const Residuals res = ComputeResiduals(s, x, y, ax, z, q_norm);
+    const Residuals res = ComputeResiduals(s, x, y, ax, z, q_norm, &px, &aty);
     r.primal_residual = res.primal;
     r.dual_residual = res.dual;
     if (res.primal <= o.eps_abs + o.eps_rel * res.primal_scale &&
