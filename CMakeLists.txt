@@ -63,9 +63,11 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
 #   apps      the command-line program (apps/asip)
 set(ASIP_LAYERS common geometry world formats sensing global local sim eval config render harness)
 
+# A layer's library is built when a program built needs it (EXCLUDE_FROM_ALL): a build of the
+# unit tests alone compiles only the layers they link.
 function(asip_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
-  add_library(asip_${name} STATIC ${srcs})
+  add_library(asip_${name} STATIC EXCLUDE_FROM_ALL ${srcs})
   target_include_directories(asip_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(asip_${name} PRIVATE ${ASIP_WARNINGS})
   target_link_libraries(asip_${name} PUBLIC ${ARGN})

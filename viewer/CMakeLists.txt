@@ -6,7 +6,7 @@
 if(NOT ASIP_BUILD_VIEWER)
   # Without the viewer: the same functions, empty, with Embedded() false, so that
   # `asip render ... .html` says the build has no viewer.
-  add_library(asip_viewer_assets STATIC ${CMAKE_CURRENT_SOURCE_DIR}/no_viewer_assets.cpp)
+  add_library(asip_viewer_assets STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/no_viewer_assets.cpp)
   target_include_directories(asip_viewer_assets PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(asip_render PUBLIC asip_viewer_assets)
   return()
@@ -34,7 +34,7 @@ add_custom_command(
           ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js ${three_files}
   COMMENT "Embedding the 3D viewer and three.js"
   VERBATIM)
-add_library(asip_viewer_assets STATIC ${assets_cpp})
+add_library(asip_viewer_assets STATIC EXCLUDE_FROM_ALL ${assets_cpp})
 target_include_directories(asip_viewer_assets PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(asip_render PUBLIC asip_viewer_assets)
 
