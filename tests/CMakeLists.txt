@@ -3,6 +3,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The helpers every test program shares (tests/testing/, header-only): scenes.h builds rooms
+# (tests of world and above), errors.h catches an exception's text, files.h gives a fresh
+# temporary folder and reads files back. Their includes read "testing/...".
+add_library(asip_testing INTERFACE)
+target_include_directories(asip_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(asip_testing INTERFACE GTest::gtest)
+
 # Test programs find their inputs through these definitions.
 set(ASIP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(ASIP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
@@ -42,7 +49,7 @@ foreach(layer ${test_layers})
   endif()
   add_executable(${t} ${test_srcs})
   target_compile_options(${t} PRIVATE ${ASIP_WARNINGS})
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${t} PRIVATE asip_testing)
   target_compile_definitions(${t} PRIVATE
     ASIP_TEST_DATA_DIR="${ASIP_TEST_DATA_DIR}"
     ASIP_SHARED_DATA_DIR="${ASIP_SHARED_DATA_DIR}")
