@@ -8,6 +8,8 @@
 #include <limits>
 #include <random>
 
+#include "testing/scenes.h"
+
 namespace asip {
 namespace {
 
@@ -140,9 +142,7 @@ TEST(DistanceField, GradientMatchesFiniteDifferencesAndPointsAway) {
 }
 
 TEST(DistanceField, SeededRoomGivesTheDistanceToTheNearestWall) {
-  Scene room;
-  room.wall_height = 3.0;
-  room.boundary = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+  const Scene room = test::RectRoom(4, 3);
   VoxelMap map = MakeSceneMap(room);
   map.SeedFromScene(room);
   DistanceField df;

@@ -9,17 +9,13 @@
 
 #include "geometry/polygon.h"
 #include "sensing/depth_camera.h"
-#include "world/generator.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
-Scene Room(double w, double h, double height = 3.0) {
-  Scene s;
-  s.wall_height = height;
-  s.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  return s;
-}
+using test::RectRoom;
 
 LidarModel Ring(int beams, double elevation_deg = 0.0) {
   LidarModel m;
@@ -30,7 +26,7 @@ LidarModel Ring(int beams, double elevation_deg = 0.0) {
 }
 
 TEST(Lidar, HorizontalRingMeetsTheFourWallsAtTheirDistances) {
-  const RayCaster world = BuildSensorWorld(Room(10, 8));
+  const RayCaster world = BuildSensorWorld(RectRoom(10, 8));
   const Scan s = SimulateLidar(world, {Vec3(2, 3, 1.5), 0.0}, Ring(4));
   ASSERT_EQ(s.points.size(), 4u);
   const double expected[4] = {8.0, 5.0, 2.0, 3.0};  // +x, +y, -x, -y
@@ -74,7 +70,7 @@ TEST(Lidar, PartialFieldOfViewSpansBothEdges) {
 }
 
 TEST(Lidar, FloorAndCeilingEndTheSlantedBeams) {
-  const RayCaster world = BuildSensorWorld(Room(30, 30));
+  const RayCaster world = BuildSensorWorld(RectRoom(30, 30));
   const CameraPose pose{Vec3(15, 15, 1.5), 0.0};
   const Scan down = SimulateLidar(world, pose, Ring(1, -7.0));
   ASSERT_EQ(down.hit[0], 1);
@@ -86,7 +82,7 @@ TEST(Lidar, FloorAndCeilingEndTheSlantedBeams) {
 }
 
 TEST(Lidar, BoxesBlockOnlyBetweenTheirHeights) {
-  Scene room = Room(10, 8);
+  Scene room = RectRoom(10, 8);
   room.obstacles.push_back({Vec3(5, 2, 0), Vec3(6, 4, 1.0)});
   const RayCaster world = BuildSensorWorld(room);
   // At 0.5 m the beam meets the box's near face at x = 5; at 1.5 m it passes over.
@@ -103,7 +99,7 @@ TEST(Lidar, BoxesBlockOnlyBetweenTheirHeights) {
 TEST(Lidar, BeyondMaxRangeIsAMissAtMaxRangeAndTooNearIsDropped) {
   LidarModel m = Ring(4);
   m.range_max_m = 5.0;
-  const RayCaster world = BuildSensorWorld(Room(30, 30));
+  const RayCaster world = BuildSensorWorld(RectRoom(30, 30));
   const Scan s = SimulateLidar(world, {Vec3(2, 15, 1.5), 0.0}, m);
   ASSERT_EQ(s.points.size(), 4u);
   EXPECT_EQ(s.hit[0], 0);  // +x: wall 28 m away
@@ -116,7 +112,7 @@ TEST(Lidar, BeyondMaxRangeIsAMissAtMaxRangeAndTooNearIsDropped) {
 }
 
 TEST(Lidar, RangeNoiseHasTheRequestedStandardDeviation) {
-  const RayCaster world = BuildSensorWorld(Room(30, 30));
+  const RayCaster world = BuildSensorWorld(RectRoom(30, 30));
   LidarModel m;
   const CameraPose pose{Vec3(12, 14, 1.4), 0.3};
   const Scan exact = SimulateLidar(world, pose, m);
@@ -159,7 +155,7 @@ TEST(DepthCamera, PixelRaysSpanTheFieldOfView) {
 }
 
 TEST(DepthCamera, FacingAWallTwoMetresAwaySeesItEverywhere) {
-  const RayCaster world = BuildSensorWorld(Room(10, 8));
+  const RayCaster world = BuildSensorWorld(RectRoom(10, 8));
   const CameraPose pose{Vec3(8, 4, 1.5), 0.0};  // the wall x = 10 is 2 m ahead
   const Scan s = SimulateDepth(world, pose, DepthCameraModel{});
   ASSERT_EQ(s.points.size(), 64u * 48u);
@@ -184,18 +180,14 @@ TEST(SensorOptions, JsonRoundTripAndErrorsNameTheField) {
   d.width = 160;
   EXPECT_EQ(DepthFromJson(DepthToJson(d)).width, 160);
   EXPECT_DOUBLE_EQ(DepthFromCamera(CameraModel{}).range_max_m, 4.0);
-  try {
-    LidarFromJson(nlohmann::json{{"vertical_beams", 2.5}});
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "vertical_beams: not an integer");
-  }
-  try {
-    DepthFromJson(nlohmann::json{{"range_min_m", 5.0}});
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "range_min_m: 5 is not below range_max_m = 4");
-  }
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([] {
+              LidarFromJson(nlohmann::json{{"vertical_beams", 2.5}});
+            }),
+            "vertical_beams: not an integer");
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([] {
+              DepthFromJson(nlohmann::json{{"range_min_m", 5.0}});
+            }),
+            "range_min_m: 5 is not below range_max_m = 4");
 }
 
 // Brute force over every wall edge and box, checked against the grid traversal.
@@ -213,11 +205,7 @@ double BruteForce(const OcclusionIndex& occ, const Vec3& o, const Vec3& d, doubl
 }
 
 TEST(RayCaster, AgreesWithBruteForceAndWithLineOfSight) {
-  GeneratorOptions g;
-  g.config = 5;
-  g.seed = 11;
-  g.obstacles = 8;
-  const Scene scene = GenerateScene(g);
+  const Scene scene = test::GeneratedScene(5, 11, 8);
   const OcclusionIndex occ = BuildOcclusion(scene, WorldKind::kTrue);
   const RayCaster caster(occ);
   std::mt19937_64 rng(3);

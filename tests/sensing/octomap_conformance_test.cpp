@@ -8,11 +8,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "sensing/depth_camera.h"
 #include "sensing/octomap_io.h"
 #include "sensing/voxel_map.h"
+#include "testing/errors.h"
+#include "testing/files.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -20,11 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 
 Scene Hall() {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {{0, 0}, {12, 0}, {12, 10}, {0, 10}};
-  s.walls.push_back({{{4.0, 3.0}, {8.0, 3.0}, {8.0, 6.5}}, false, 0.2, "L"});
-  s.walls.push_back({{{2.0, 7.0}, {2.6, 7.0}, {2.6, 7.6}, {2.0, 7.6}}, true, 0.2, "column"});
+  Scene s = test::RectRoom(12, 10);
+  s.walls.push_back(test::OpenWall({{4.0, 3.0}, {8.0, 3.0}, {8.0, 6.5}}, "L"));
+  s.walls.push_back(test::BlockWall({2.0, 7.0}, {2.6, 7.6}, "column"));
   s.obstacles.push_back({Vec3(9.3, 1.2, 0), Vec3(10.4, 2.5, 1.6)});
   s.obstacles.push_back({Vec3(5.0, 7.5, 0), Vec3(6.2, 8.1, 2.4)});
   return s;
@@ -191,10 +191,6 @@ TEST(OctomapConformance, AgreementOffTheLattice) {
   EXPECT_GT(a.rate_away(), 0.995);
 }
 
-std::string TempPath(const std::string& name) {
-  return (fs::temp_directory_path() / fmt::format("asip_octomap_{}_{}", ::getpid(), name)).string();
-}
-
 VoxelMap ScannedMap() {
   const Scene scene = Hall();
   VoxelMap map = MakeSceneMap(scene);
@@ -204,7 +200,8 @@ VoxelMap ScannedMap() {
 
 TEST(OctomapIo, BinaryRoundTripKeepsEveryVoxelState) {
   const VoxelMap map = ScannedMap();
-  const std::string path = TempPath("map.bt");
+  const test::TempDir dir("asip_octomap");
+  const std::string path = dir.File("map.bt");
   SaveOctomap(map, path);
   EXPECT_FALSE(fs::exists(path + fmt::format(".tmp{}", ::getpid())));
   const VoxelMap back = LoadOctomap(path);
@@ -228,12 +225,12 @@ TEST(OctomapIo, BinaryRoundTripKeepsEveryVoxelState) {
         }
   }();
   EXPECT_NEAR(back.LogOddsAt(occ), back.max_log_odds(), 1e-6);
-  fs::remove(path);
 }
 
 TEST(OctomapIo, FullRoundTripKeepsLogOddsAndLoadsIntoAnExistingMap) {
   const VoxelMap map = ScannedMap();
-  const std::string path = TempPath("map.ot");
+  const test::TempDir dir("asip_octomap");
+  const std::string path = dir.File("map.ot");
   SaveOctomap(map, path);
   VoxelMap prior = MakeSceneMap(Hall());
   const int64_t set = LoadOctomapInto(path, &prior);
@@ -251,47 +248,30 @@ TEST(OctomapIo, FullRoundTripKeepsLogOddsAndLoadsIntoAnExistingMap) {
   coarse.resolution_m = 0.2;
   VoxelMap other(Vec3(0, 0, 0), Vec3(2, 2, 2), coarse);
   EXPECT_THROW(LoadOctomapInto(path, &other), std::runtime_error);
-  fs::remove(path);
 }
 
 void ExpectError(const std::string& path, const std::string& fragment) {
-  try {
-    LoadOctomap(path);
-    FAIL() << "no error for " << path;
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find(fragment), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-  }
+  const std::string what = test::OneLineErrorText<std::runtime_error>([&] { LoadOctomap(path); });
+  EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+  EXPECT_NE(what.find(fragment), std::string::npos) << what;
 }
 
 TEST(OctomapIo, BadFilesGiveOneLineErrorsNamingTheFile) {
-  ExpectError(TempPath("missing.bt"), "cannot open");
-  const std::string junk = TempPath("junk.bt");
-  std::ofstream(junk) << "hello\nworld\n";
-  ExpectError(junk, "not an OctoMap binary file");
-  const std::string junk_ot = TempPath("junk.ot");
-  std::ofstream(junk_ot) << "# Octomap OcTree file\nid OcTree\nsize -1\nres zero\ndata\n";
-  ExpectError(junk_ot, "corrupt");
-  ExpectError(TempPath("map.ply"), "unknown OctoMap extension");
+  const test::TempDir dir("asip_octomap");
+  ExpectError(dir.File("missing.bt"), "cannot open");
+  ExpectError(dir.Write("junk.bt", "hello\nworld\n"), "not an OctoMap binary file");
+  ExpectError(dir.Write("junk.ot", "# Octomap OcTree file\nid OcTree\nsize -1\nres zero\ndata\n"),
+              "corrupt");
+  ExpectError(dir.File("map.ply"), "unknown OctoMap extension");
   // A valid file cut in half.
-  const std::string whole = TempPath("whole.bt"), cut = TempPath("cut.bt");
+  const std::string whole = dir.File("whole.bt");
   SaveOctomap(ScannedMap(), whole);
-  {
-    std::ifstream in(whole, std::ios::binary);
-    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::ofstream(cut, std::ios::binary) << data.substr(0, data.size() / 2);
-  }
-  ExpectError(cut, "corrupt");
-  fs::remove(whole);
-  fs::remove(cut);
-  EXPECT_THROW(SaveOctomap(VoxelMap(Vec3(0, 0, 0), Vec3(1, 1, 1)), TempPath("map.txt")),
+  const std::string data = test::Slurp(whole);
+  ExpectError(dir.Write("cut.bt", data.substr(0, data.size() / 2)), "corrupt");
+  EXPECT_THROW(SaveOctomap(VoxelMap(Vec3(0, 0, 0), Vec3(1, 1, 1)), dir.File("map.txt")),
                std::runtime_error);
   EXPECT_THROW(SaveOctomap(VoxelMap(Vec3(0, 0, 0), Vec3(1, 1, 1)), "/nonexistent/dir/map.bt"),
                std::runtime_error);
-  fs::remove(junk);
-  fs::remove(junk_ot);
 }
 
 }  // namespace

@@ -1,20 +1,16 @@
-// Hand-computed visibility cases (SPEC section 4): the 4 x 4 m room of the foundation issue,
-// an occluding box, and each of FOV, range, incidence and occlusion on both sides of its edge.
+// Hand-computed visibility cases (SPEC section 4): a 4 x 4 m room 2 m high, an occluding box, and
+// each of FOV, range, incidence and occlusion on both sides of its edge.
 #include "sensing/visibility.h"
 
 #include <gtest/gtest.h>
 
+#include "testing/scenes.h"
 #include "world/occluders.h"
 
 namespace asip {
 namespace {
 
-Scene Room4x4() {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
-  return s;
-}
+Scene Room4x4() { return test::RectRoom(4, 4, 2.0); }
 
 double SeenFraction(const Scene& scene, const CameraPose& pose, WorldKind kind) {
   const TargetSurface surface = BuildTargetSurface(scene, 0.1);

@@ -8,19 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "sensing/depth_camera.h"
-#include "world/generator.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
 VoxelMap SmallMap() { return VoxelMap(Vec3(0, 0, 0), Vec3(4, 4, 2)); }
 
-Scene Room(double w, double h) {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  return s;
-}
+using test::RectRoom;
 
 TEST(VoxelMap, LatticeIsOctomapsAndBoundsAreWholeVoxels) {
   const VoxelMap m(Vec3(-0.05, 0.0, 0.0), Vec3(1.0, 0.95, 0.3));
@@ -135,7 +131,7 @@ TEST(VoxelMap, RayFreeAndFirstOccupied) {
 }
 
 TEST(VoxelMap, SeedFromSceneMarksWallsFloorAndCeiling) {
-  Scene room = Room(4, 3);
+  Scene room = RectRoom(4, 3);
   room.walls.push_back({{{2.0, 0.5}, {2.0, 2.0}}, false, 0.2, ""});
   VoxelMap m = MakeSceneMap(room);
   EXPECT_EQ(m.lo().z(), -1);
@@ -156,7 +152,7 @@ TEST(VoxelMap, SeedFromSceneMarksWallsFloorAndCeiling) {
 }
 
 TEST(VoxelMap, LidarScanOfARoom) {
-  const Scene room = Room(10, 8);
+  const Scene room = RectRoom(10, 8);
   VoxelMap m = MakeSceneMap(room);
   const Vec3 p(3.05, 4.05, 1.55);
   const Scan scan = SimulateLidar(BuildSensorWorld(room), {p, 0.0}, LidarModel{});
@@ -178,10 +174,7 @@ TEST(VoxelMap, LidarScanOfARoom) {
 }
 
 TEST(VoxelMap, SeededWallsAreWatertightForSlantedAndCurvedWalls) {
-  GeneratorOptions g;
-  g.config = 4;  // lines, arcs and circles at 15-degree steps
-  g.seed = 2;
-  const Scene scene = GenerateScene(g);
+  const Scene scene = test::GeneratedScene(4, 2);  // lines, arcs and circles at 15-degree steps
   VoxelMap m = MakeSceneMap(scene);
   m.SeedFromScene(scene);
   const OcclusionIndex occ = BuildOcclusion(scene, WorldKind::kReference);
@@ -206,24 +199,19 @@ TEST(VoxelMap, OptionsJsonRoundTrip) {
   EXPECT_DOUBLE_EQ(back.insert_max_range_m, 12.0);
   EXPECT_DOUBLE_EQ(back.prob_hit, 0.7);
   EXPECT_EQ(back.max_voxels, o.max_voxels);
-  try {
-    VoxelMapOptionsFromJson(nlohmann::json{{"prob_hit", "high"}});
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "prob_hit: not a number");
-  }
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([] {
+              VoxelMapOptionsFromJson(nlohmann::json{{"prob_hit", "high"}});
+            }),
+            "prob_hit: not a number");
 }
 
 TEST(VoxelMap, RefusesAbsurdExtentsAndBadOptionsClearly) {
-  const Scene room = Room(30, 30);
+  const Scene room = RectRoom(30, 30);
   const VoxelMap m = MakeSceneMap(room);
   EXPECT_LT(m.voxel_count(), 3'100'000);  // 30.6 x 30.6 x 3.2 m at 0.1 m
-  try {
-    VoxelMap big(Vec3(0, 0, 0), Vec3(1000, 1000, 3));
-    FAIL() << "no throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("max_voxels"), std::string::npos) << e.what();
-  }
+  const std::string big = test::ErrorText<std::invalid_argument>(
+      [] { VoxelMap absurd(Vec3(0, 0, 0), Vec3(1000, 1000, 3)); });
+  EXPECT_NE(big.find("max_voxels"), std::string::npos) << big;
   VoxelMapOptions bad;
   bad.prob_hit = 0.4;
   EXPECT_THROW(VoxelMap(Vec3(0, 0, 0), Vec3(1, 1, 1), bad), std::invalid_argument);

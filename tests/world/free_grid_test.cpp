@@ -6,22 +6,15 @@
 
 #include <cmath>
 
+#include "testing/errors.h"
+#include "testing/scenes.h"
 #include "world/solids.h"
 
 namespace asip {
 namespace {
 
-Scene Room(double w, double h) {
-  Scene s;
-  s.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  return s;
-}
-
-Wall OpenWall(Polyline2 pts) {
-  Wall w;
-  w.points = std::move(pts);
-  return w;
-}
+using test::OpenWall;
+using test::RectRoom;
 
 // Samples every path segment and checks that it keeps `clearance` from all solids.
 void ExpectClear(const Scene& scene, const Polyline2& path, double clearance) {
@@ -37,7 +30,7 @@ void ExpectClear(const Scene& scene, const Polyline2& path, double clearance) {
 }
 
 TEST(FreeGrid, CellConversionsRoundTrip) {
-  const FreeGrid grid(Room(4, 3));
+  const FreeGrid grid(RectRoom(4, 3));
   EXPECT_EQ(grid.nx(), 40);
   EXPECT_EQ(grid.ny(), 30);
   EXPECT_EQ(grid.CellOf({0.05, 0.05}), (Cell{0, 0}));
@@ -53,7 +46,7 @@ TEST(FreeGrid, CellConversionsRoundTrip) {
 
 TEST(FreeGrid, EmptyRoomFreeCellsAreHandCounted) {
   // Cell centres at 0.05 m from the boundary are within half a diagonal (0.0707 m) of it.
-  const FreeGrid plain(Room(4, 4));
+  const FreeGrid plain(RectRoom(4, 4));
   EXPECT_EQ(plain.num_free(), 38 * 38);
   EXPECT_EQ(plain.num_components(), 1);
   EXPECT_FALSE(plain.IsFree(Vec2(0.05, 2.0)));
@@ -61,14 +54,14 @@ TEST(FreeGrid, EmptyRoomFreeCellsAreHandCounted) {
   // Inflation 0.3 m: centres up to 0.35 m from the boundary are solid (0.3707 m threshold).
   FreeGridOptions opts;
   opts.inflation_m = 0.3;
-  const FreeGrid inflated(Room(4, 4), opts);
+  const FreeGrid inflated(RectRoom(4, 4), opts);
   EXPECT_EQ(inflated.num_free(), 32 * 32);
   EXPECT_FALSE(inflated.IsFree(Vec2(0.35, 2.0)));
   EXPECT_TRUE(inflated.IsFree(Vec2(0.45, 2.0)));
 }
 
 TEST(FreeGrid, ObstaclesCountOnlyWhenAskedFor) {
-  Scene s = Room(4, 4);
+  Scene s = RectRoom(4, 4);
   Box b;
   b.min = Vec3(1.03, 1.03, 0);  // covers the centres 1.05 .. 1.95: 10 x 10 cells
   b.max = Vec3(1.97, 1.97, 1);
@@ -83,7 +76,7 @@ TEST(FreeGrid, ObstaclesCountOnlyWhenAskedFor) {
 }
 
 TEST(FreeGrid, WallWithAGapKeepsTheRoomConnected) {
-  Scene s = Room(4, 4);
+  Scene s = RectRoom(4, 4);
   s.walls.push_back(OpenWall({{0, 2}, {3, 2}}));  // 1 m gap from x = 3 to x = 4
   const FreeGrid grid(s);
   EXPECT_EQ(grid.num_components(), 1);
@@ -103,7 +96,7 @@ TEST(FreeGrid, WallWithAGapKeepsTheRoomConnected) {
 }
 
 TEST(FreeGrid, WallAcrossSplitsTheRoomInTwo) {
-  Scene s = Room(4, 4);
+  Scene s = RectRoom(4, 4);
   s.walls.push_back(OpenWall({{0, 2}, {4, 2}}));
   const FreeGrid grid(s);
   EXPECT_EQ(grid.num_components(), 2);
@@ -117,7 +110,7 @@ TEST(FreeGrid, WallAcrossSplitsTheRoomInTwo) {
 }
 
 TEST(FreeGrid, StraightPathInOpenSpace) {
-  const FreeGrid grid(Room(4, 4));
+  const FreeGrid grid(RectRoom(4, 4));
   const Polyline2 path = grid.ShortestPath({1, 1}, {3, 2.5});
   ASSERT_EQ(path.size(), 2u);
   EXPECT_NEAR(PolylineLength(path), std::hypot(2.0, 1.5), 1e-12);
@@ -133,7 +126,7 @@ TEST(FreeGrid, StraightPathInOpenSpace) {
 TEST(FreeGrid, PathAroundAWallMatchesTheHandComputedLength) {
   // A 10 m x 10 m room, a wall from the bottom to y = 7; from (2, 2) to (8, 2) the shortest
   // way passes the wall's corners (4.9, 7) and (5.1, 7): 2 * hypot(2.9, 5) + 0.2 = 11.760 m.
-  Scene s = Room(10, 10);
+  Scene s = RectRoom(10, 10);
   s.walls.push_back(OpenWall({{5, 0}, {5, 7}}));
   const double geodesic = 2.0 * std::hypot(2.9, 5.0) + 0.2;
   double error_coarse = 0.0;
@@ -174,19 +167,15 @@ TEST(FreeGrid, PathAroundAWallMatchesTheHandComputedLength) {
 TEST(FreeGrid, BadOptionsThrow) {
   FreeGridOptions opts;
   opts.resolution_m = 0.0;
-  try {
-    FreeGrid grid(Room(4, 4), opts);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "resolution_m: 0 must be positive");
-  }
+  EXPECT_EQ(test::ErrorText<std::invalid_argument>([&] { FreeGrid grid(RectRoom(4, 4), opts); }),
+            "resolution_m: 0 must be positive");
   opts = {};
   opts.inflation_m = -0.1;
-  EXPECT_THROW(FreeGrid(Room(4, 4), opts), std::invalid_argument);
+  EXPECT_THROW(FreeGrid(RectRoom(4, 4), opts), std::invalid_argument);
   opts = {};
   opts.resolution_m = 0.001;  // 16 million cells over 4 m x 4 m
   opts.max_cells = 1'000'000;
-  EXPECT_THROW(FreeGrid(Room(4, 4), opts), std::invalid_argument);
+  EXPECT_THROW(FreeGrid(RectRoom(4, 4), opts), std::invalid_argument);
 }
 
 }  // namespace
@@ -195,13 +184,13 @@ TEST(FreeGrid, BadOptionsThrow) {
 namespace asip {
 namespace {
 
-// Regression: an axis-aligned segment (infinite step along the other axis) was taken for a
-// corner crossing at every step, counted twice, so only its first half was examined.
+// Regression: an axis-aligned segment (an infinite step along the other axis) is not a corner
+// crossing at every step; taken for one, each step counts twice and only the segment's first half
+// is examined.
 TEST(FreeGrid, AxisAlignedLineOfSightChecksEveryCell) {
-  Scene s;
-  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
-  s.walls.push_back({{{3, 7}, {7, 7}}, false, 0.2, ""});  // across x = 5 at y = 7
-  s.walls.push_back({{{7, 3}, {7, 6}}, false, 0.2, ""});  // across y = 4.5 at x = 7
+  Scene s = RectRoom(10, 10);
+  s.walls.push_back(OpenWall({{3, 7}, {7, 7}}));  // across x = 5 at y = 7
+  s.walls.push_back(OpenWall({{7, 3}, {7, 6}}));  // across y = 4.5 at x = 7
   const FreeGrid g(s);
   EXPECT_FALSE(g.LineOfSight({5.0, 1.0}, {5.0, 9.0}));    // vertical, wall in its second half
   EXPECT_FALSE(g.LineOfSight({4.95, 9.0}, {4.95, 1.0}));  // downward, wall in its first half

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "geometry/polygon.h"
+#include "testing/errors.h"
 #include "world/free_grid.h"
 #include "world/solids.h"
 
@@ -32,12 +33,7 @@ std::vector<double> Numbers(const Scene& s) {
 }
 
 std::string InvalidMessage(const GeneratorOptions& opts) {
-  try {
-    GenerateScene(opts);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
+  return test::ErrorText<std::invalid_argument>([&] { GenerateScene(opts); });
 }
 
 Polyline2 Footprint(const Box& b) {
@@ -298,21 +294,13 @@ TEST(Generator, ImpossibleScenesFailWithAClearMessage) {
   opts.side_m = 6.0;  // 15 components cannot fit a 6 m room with 1.5 m passages
   opts.max_restarts = 2;
   opts.max_tries_per_component = 200;
-  try {
-    GenerateScene(opts);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("do not fit a 6 m room"), std::string::npos) << e.what();
-  }
+  const std::string crowded = test::ErrorText<std::runtime_error>([&] { GenerateScene(opts); });
+  EXPECT_NE(crowded.find("do not fit a 6 m room"), std::string::npos) << crowded;
   opts = {};
   opts.obstacles = 1000;
   opts.obstacle.max_tries_per_box = 200;
-  try {
-    GenerateScene(opts);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--obstacles: placed only ", 0), 0u) << e.what();
-  }
+  const std::string cluttered = test::ErrorText<std::runtime_error>([&] { GenerateScene(opts); });
+  EXPECT_EQ(cluttered.rfind("--obstacles: placed only ", 0), 0u) << cluttered;
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "geometry/polygon.h"
-#include "world/generator.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -37,31 +37,22 @@ void ExpectBruteForceClearance(const Scene& scene, uint64_t seed) {
 }
 
 TEST(Solids, ClearanceIsTheNearestEdgeOnAGeneratedScene) {
-  GeneratorOptions g;
-  g.config = 5;
-  g.seed = 4;
-  ExpectBruteForceClearance(GenerateScene(g), 1);
+  ExpectBruteForceClearance(test::GeneratedScene(5, 4), 1);
 }
 
 TEST(Solids, ClearanceIsTheNearestEdgeAmongManyPillars) {
-  Scene s;
-  s.boundary = {{0, 0}, {40, 0}, {40, 25}, {0, 25}};
+  Scene s = test::RectRoom(40, 25);
   for (int i = 0; i < 30; ++i) {
     for (int j = 0; j < 18; ++j) {
       const Vec2 c(2 + 1.25 * i, 2 + 1.25 * j);
       const Vec2 h(0.1 + 0.02 * (i % 5), 0.1);
-      s.walls.push_back(
-          {{c - h, {c.x() + h.x(), c.y() - h.y()}, c + h, {c.x() - h.x(), c.y() + h.y()}},
-           true,
-           0.2,
-           ""});
+      s.walls.push_back(test::BlockWall(c - h, c + h));
     }
   }
   ExpectBruteForceClearance(s, 2);
   // The middle of an empty hall: the nearest edge is the boundary, many buckets away.
-  Scene empty;
-  empty.boundary = {{0, 0}, {300, 0}, {300, 300}, {0, 300}};
-  empty.walls.push_back({{{10, 10}, {12, 10}}, false, 0.2, ""});
+  Scene empty = test::RectRoom(300, 300);
+  empty.walls.push_back(test::OpenWall({{10, 10}, {12, 10}}));
   EXPECT_DOUBLE_EQ(Solids(empty).Clearance({150, 150}), 150.0);
   ExpectBruteForceClearance(empty, 3);
 }
