@@ -3,24 +3,19 @@
 #include <gtest/gtest.h>
 
 #include "global/planner.h"
-#include "world/generator.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
 Plan PlanConfig(int config, uint64_t seed, const std::string& method = "asip") {
-  GeneratorOptions g;
-  g.config = config;
-  g.seed = seed;
-  return PlanScene(GenerateScene(g), method, GlobalPlanOptions{});
+  return PlanScene(test::GeneratedScene(config, seed), method, GlobalPlanOptions{});
 }
 
 TEST(AsipPlanner, CoversAndStaysClearOnGeneratedScenes) {
   for (int config : {1, 4, 5}) {
-    GeneratorOptions g;
-    g.config = config;
-    g.seed = 11;
-    const Scene scene = GenerateScene(g);
+    const Scene scene = test::GeneratedScene(config, 11);
     const Plan plan = PlanScene(scene, "asip", GlobalPlanOptions{});
     EXPECT_GE(plan.metrics["coverage"].get<double>(), 0.997) << "config " << config;
     EXPECT_EQ(plan.metrics["unreachable_viewpoints"].get<int>(), 0);
@@ -73,12 +68,9 @@ TEST(AsipPlanner, ClusteringLowersYawChangeAgainstFlat) {
 }
 
 TEST(AsipPlanner, UnknownMethodIsRefused) {
-  try {
-    PlanConfig(1, 1, "magic");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--method: unknown method 'magic' (one of: asip", 0), 0u);
-  }
+  const std::string magic =
+      test::ErrorText<std::invalid_argument>([] { PlanConfig(1, 1, "magic"); });
+  EXPECT_EQ(magic.rfind("--method: unknown method 'magic' (one of: asip", 0), 0u);
 }
 
 }  // namespace

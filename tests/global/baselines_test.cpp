@@ -8,7 +8,7 @@
 #include "global/greedy_cover.h"
 #include "global/planner.h"
 #include "global/subspaces.h"
-#include "world/generator.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -57,20 +57,7 @@ TEST(RemoveRedundant, DropsSetsOthersCover) {
   EXPECT_EQ(RemoveRedundant(kSets, {0, 1, 2}, area, 1.0), (std::vector<int>{0}));
 }
 
-Scene Generated(int config, uint64_t seed) {
-  GeneratorOptions g;
-  g.config = config;
-  g.seed = seed;
-  return GenerateScene(g);
-}
-
-Scene Room(double w, double h) {
-  Scene s;
-  s.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  s.start = {1, 1, 1};
-  s.has_start = true;
-  return s;
-}
+Scene Room(double w, double h) { return test::WithStart(test::RectRoom(w, h), {1, 1, 1}); }
 
 TEST(SampleColumns, EvenlySpacedOnEveryFace) {
   const TargetSurface ts = BuildTargetSurface(Room(4, 4), 0.1);
@@ -106,7 +93,7 @@ TEST(Subspaces, TilesTheFreeSpaceOfAnEmptyRoom) {
 
 TEST(Subspaces, PartitionTheFreeCellsOfGeneratedScenes) {
   for (int config : {3, 5}) {
-    const Scene scene = Generated(config, 2);
+    const Scene scene = test::GeneratedScene(config, 2);
     const FreeGrid grid(scene, FreeGridOptions{.resolution_m = 0.1, .inflation_m = 0.3});
     const SubspaceOptions o;
     const Subspaces s = DecomposeFreeSpace(grid, o);
@@ -193,7 +180,7 @@ TEST(SequenceBySubspace, EndsEachSubspaceTowardTheNext) {
 }
 
 TEST(Baselines, ClustersAreSubspacesVisitedOnceAndPlansRepeat) {
-  const Scene scene = Generated(2, 3);
+  const Scene scene = test::GeneratedScene(2, 3);
   for (const std::string method : {"fc-style", "hcpp-style"}) {
     const Plan plan = PlanScene(scene, method, GlobalPlanOptions{});
     EXPECT_EQ(plan.method, method);

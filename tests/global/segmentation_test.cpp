@@ -5,18 +5,15 @@
 #include <gtest/gtest.h>
 
 #include "geometry/polygon.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
-Scene Room(double w, double h) {
-  Scene s;
-  s.boundary = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  return s;
-}
+using test::RectRoom;
 
 TEST(Segmentation, RectangularRoomHasOneSegmentPerWall) {
-  const TargetSurface ts = BuildTargetSurface(Room(10, 6), 0.1);
+  const TargetSurface ts = BuildTargetSurface(RectRoom(10, 6), 0.1);
   const auto segs = SegmentSurface(ts);
   ASSERT_EQ(segs.size(), 4u);
   double total = 0.0;
@@ -32,7 +29,7 @@ TEST(Segmentation, RectangularRoomHasOneSegmentPerWall) {
 }
 
 TEST(Segmentation, OpenLWallGivesFourSegments) {
-  Scene s = Room(10, 10);
+  Scene s = RectRoom(10, 10);
   s.walls.push_back({{{3, 3}, {7, 3}, {7, 6}}, false, 0.2, "L"});
   const auto segs = SegmentSurface(BuildTargetSurface(s, 0.1));
   // Four boundary walls, and the outer and inner faces of each arm.
@@ -43,7 +40,7 @@ TEST(Segmentation, OpenLWallGivesFourSegments) {
 }
 
 TEST(Segmentation, CircleSplitsWithinTheSmoothnessThreshold) {
-  Scene s = Room(10, 10);
+  Scene s = RectRoom(10, 10);
   Polyline2 circle = ArcPoints({5, 5}, 1.5, 0.0, 2 * kPi, 0.25);
   circle.pop_back();  // the closing point repeats the first
   s.walls.push_back({circle, true, 0.0, "circle"});

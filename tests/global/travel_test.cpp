@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "world/generator.h"
+#include "testing/scenes.h"
 #include "world/plan.h"
 #include "world/solids.h"
 #include "world/uav.h"
@@ -16,12 +16,9 @@ namespace {
 
 // A 10 x 10 m room split by a wall along x = 5 from y = 0 to y = 7 (0.2 m thick).
 Scene SplitRoom() {
-  Scene s;
-  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
-  s.walls.push_back({{{5, 0.5}, {5, 7}}, false, 0.2, ""});
-  s.walls[0].points = {{5, 1}, {5, 7}};
-  s.walls.push_back({{{5, 0.0}, {5, 1}}, false, 0.2, ""});
-  s.walls[1].points = {{5, 0.2}, {5, 1.0}};
+  Scene s = test::RectRoom(10, 10);
+  s.walls.push_back(test::OpenWall({{5, 1}, {5, 7}}));
+  s.walls.push_back(test::OpenWall({{5, 0.2}, {5, 1.0}}));
   return s;
 }
 
@@ -81,9 +78,8 @@ TEST(Travel, MatrixAgreesWithPairwiseDistances) {
 }
 
 TEST(Travel, ClosedOffRegionIsUnreachable) {
-  Scene s;
-  s.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
-  s.walls.push_back({{{6, 0.05}, {6, 9.95}}, false, 0.2, ""});  // wall across the room
+  Scene s = test::RectRoom(10, 10);
+  s.walls.push_back(test::OpenWall({{6, 0.05}, {6, 9.95}}));  // wall across the room
   const TravelGraph g(s, UavLimits{}.radius_m);
   EXPECT_EQ(g.Distance({2, 5, 1}, {8, 5, 1}), std::numeric_limits<double>::infinity());
   EXPECT_TRUE(g.Path({2, 5, 1}, {8, 5, 1}).empty());
@@ -92,10 +88,7 @@ TEST(Travel, ClosedOffRegionIsUnreachable) {
 TEST(Travel, RouteBudgetKeepsPathsClearAndDistancesConsistent) {
   // With the smallest budget (64 corners per Dijkstra) routes run out early: pairs fall back to
   // the grid, still collision-free, and the matrix still agrees with the pairwise distances.
-  GeneratorOptions go;
-  go.config = 5;
-  go.seed = 2;
-  const Scene s = GenerateScene(go);
+  const Scene s = test::GeneratedScene(5, 2);
   TravelOptions o;
   o.max_routes = 1;
   const TravelGraph g(s, UavLimits{}.radius_m, o);

@@ -11,6 +11,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "testing/errors.h"
+
 namespace asip {
 namespace {
 
@@ -265,12 +267,8 @@ TEST(TspTest, BadInputThrowsWithAMessage) {
   const TspInstance inst = TspInstance::FromPoints(RandomPoints(10, 1));
   TspOptions o;
   o.start_node = 10;
-  try {
-    SolveTsp(inst, o);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "TspOptions.start_node 10 is outside 0..9");
-  }
+  EXPECT_EQ(test::ErrorText<std::invalid_argument>([&] { SolveTsp(inst, o); }),
+            "TspOptions.start_node 10 is outside 0..9");
   EXPECT_THROW(ImproveTour(inst, {0, 1, 2}), std::invalid_argument);
   EXPECT_THROW(ImproveTour(inst, {0, 1, 2, 3, 4, 5, 6, 7, 8, 8}), std::invalid_argument);
 }

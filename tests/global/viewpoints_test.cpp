@@ -4,15 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "testing/scenes.h"
 #include "world/uav.h"
 
 namespace asip {
 namespace {
 
 TEST(Viewpoints, HandComputedPatternOnAStraightWall) {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {{0, 0}, {10, 0}, {10, 8}, {0, 8}};
+  const Scene s = test::RectRoom(10, 8);
   const TargetSurface ts = BuildTargetSurface(s, 0.1);
   const auto segs = SegmentSurface(ts);
   const Solids solids(s);
@@ -39,8 +38,7 @@ TEST(Viewpoints, HandComputedPatternOnAStraightWall) {
 }
 
 TEST(Viewpoints, OneRowCoversTheWallFromTheDefaultStandoff) {
-  Scene s;
-  s.boundary = {{0, 0}, {10, 0}, {10, 8}, {0, 8}};
+  const Scene s = test::RectRoom(10, 8);
   const auto segs = SegmentSurface(BuildTargetSurface(s, 0.1));
   const Solids solids(s);
   const ViewpointOptions o;  // 2.7 m: 2 * 2.7 * tan(29 deg) * 0.98 = 2.93 m >= 2.9 m
@@ -53,10 +51,8 @@ TEST(Viewpoints, OneRowCoversTheWallFromTheDefaultStandoff) {
 
 TEST(Viewpoints, NarrowPassageReducesTheStandoff) {
   // A wall 1.5 m in front of the bottom boundary: no room at 2 m, room at 1.1 m or less.
-  Scene s;
-  s.boundary = {{0, 0}, {10, 0}, {10, 8}, {0, 8}};
-  s.walls.push_back({{{-0.0, 1.6}, {10.0, 1.6}}, false, 0.2, ""});
-  s.walls[0].points = {{0.5, 1.6}, {9.5, 1.6}};
+  Scene s = test::RectRoom(10, 8);
+  s.walls.push_back(test::OpenWall({{0.5, 1.6}, {9.5, 1.6}}));
   const TargetSurface ts = BuildTargetSurface(s, 0.1);
   const auto segs = SegmentSurface(ts);
   const Solids solids(s);

@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "testing/errors.h"
+
 namespace asip {
 namespace {
 
@@ -241,22 +243,14 @@ TEST(QpAdmm, BadInputThrowsWithReason) {
   QpProblem p;
   p.P = Eigen::Matrix2d::Identity();
   p.q = Eigen::Vector3d::Zero();
-  try {
-    SolveQp(p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("q has 3 entries"), std::string::npos) << e.what();
-  }
+  const std::string sizes = test::ErrorText<std::invalid_argument>([&] { SolveQp(p); });
+  EXPECT_NE(sizes.find("q has 3 entries"), std::string::npos) << sizes;
   p.q = Eigen::Vector2d::Zero();
   p.A = Eigen::Matrix2d::Identity();
   p.l = Eigen::Vector2d(1, 0);
   p.u = Eigen::Vector2d(0, 0);
-  try {
-    SolveQp(p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 0 has l = 1 > u = 0"), std::string::npos) << e.what();
-  }
+  const std::string bounds = test::ErrorText<std::invalid_argument>([&] { SolveQp(p); });
+  EXPECT_NE(bounds.find("row 0 has l = 1 > u = 0"), std::string::npos) << bounds;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "testing/scenes.h"
 #include "world/occluders.h"
 
 namespace asip {
@@ -15,12 +16,7 @@ namespace {
 
 // A 10 x 6 m room, 3 m high. The inspected wall is y = 6 (normal -y); the viewpoint stands
 // 2 m in front of it looking up the y axis (yaw pi / 2).
-Scene Room() {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {{0, 0}, {10, 0}, {10, 6}, {0, 6}};
-  return s;
-}
+Scene Room() { return test::RectRoom(10, 6); }
 
 struct Fixture {
   Scene scene = Room();

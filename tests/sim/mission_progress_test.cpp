@@ -6,16 +6,13 @@
 #include <vector>
 
 #include "sim/mission.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
 TEST(MissionProgress, CountsEveryViewpointFlownInOrder) {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {Vec2(0, 0), Vec2(8, 0), Vec2(8, 4), Vec2(0, 4)};
-  s.start = Vec3(1.0, 2.0, 1.0);
-  s.has_start = true;
+  const Scene s = test::WithStart(test::RectRoom(8, 4), Vec3(1.0, 2.0, 1.0));
   Plan plan;
   plan.method = "test";
   plan.path.push_back(s.start);

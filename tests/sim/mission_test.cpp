@@ -8,18 +8,14 @@
 
 #include "global/planner.h"
 #include "sim/path_follow.h"
-#include "world/generator.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
+// A w x h m room, 3 m high, taking off 1 m from the x = 0 wall, half-way along it.
 Scene Room(double w, double h) {
-  Scene s;
-  s.wall_height = 3.0;
-  s.boundary = {Vec2(0, 0), Vec2(w, 0), Vec2(w, h), Vec2(0, h)};
-  s.start = Vec3(1.0, h / 2, 1.0);
-  s.has_start = true;
-  return s;
+  return test::WithStart(test::RectRoom(w, h), Vec3(1.0, h / 2, 1.0));
 }
 
 Plan StraightPlan(const Vec3& start, const std::vector<Viewpoint>& vps) {
@@ -153,11 +149,7 @@ TEST(Mission, ViewpointsBehindAHiddenWallAreReportedClosedOff) {
 }
 
 TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
-  GeneratorOptions g;
-  g.config = 1;
-  g.seed = 3;
-  g.obstacles = 3;
-  const Scene s = GenerateScene(g);
+  const Scene s = test::GeneratedScene(1, 3, 3);
   const Plan plan = PlanScene(s, "asip", GlobalPlanOptions{});
   const SimResult r = RunMission(s, plan);
   EXPECT_EQ(r.collisions, 0);
