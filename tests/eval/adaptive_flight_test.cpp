@@ -7,7 +7,8 @@
 #include "global/planner.h"
 #include "sim/mission.h"
 #include "sim/view_adaptation.h"
-#include "world/generator.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -19,13 +20,9 @@ namespace {
 // the box hides the shadow at every yaw. Turned toward it on the way, the camera sees past the
 // box's side (from (7, 3.8) the ray to (5, 6) passes y = 4.6 at x = 6.3).
 struct Case {
-  Scene truth;
+  Scene truth = test::WithStart(test::RectRoom(10, 6), Vec3(8.5, 2.0, 1.5));
   Plan plan;
   Case() {
-    truth.wall_height = 3.0;
-    truth.boundary = {Vec2(0, 0), Vec2(10, 0), Vec2(10, 6), Vec2(0, 6)};
-    truth.start = Vec3(8.5, 2.0, 1.5);
-    truth.has_start = true;
     truth.obstacles.push_back({Vec3(4.7, 4.6, 0.0), Vec3(5.3, 5.0, 3.0)});
     plan.method = "test";
     plan.path.push_back(truth.start);
@@ -87,10 +84,7 @@ TEST(ViewAdaptation, AdaptiveSeesMoreOfTheOccludedRegion) {
 // nominal yaw at 59 decisions. Blocking is checked against the returns the reference map does
 // not explain, so nothing is adapted here.
 TEST(ViewAdaptation, NothingHiddenNothingAdapted) {
-  GeneratorOptions g;
-  g.config = 3;
-  g.seed = 939618;
-  Scene scene = GenerateScene(g);
+  Scene scene = test::GeneratedScene(3, 939618);
   const Plan plan = PlanScene(scene, "asip", GlobalPlanOptions{});
   ASSERT_GE(plan.viewpoints.size(), 20u);
   size_t k = plan.viewpoints.size() / 2;  // the viewpoint of that case if the plan still has it
@@ -116,12 +110,8 @@ TEST(ViewAdaptation, ParsesItsModes) {
   EXPECT_EQ(ParseViewAdaptation("yaw"), ViewAdaptation::kYaw);
   EXPECT_EQ(ParseViewAdaptation("yaw+position"), ViewAdaptation::kYawAndPosition);
   EXPECT_EQ(ToString(ViewAdaptation::kYawAndPosition), "yaw+position");
-  try {
-    ParseViewAdaptation("sideways");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "view adaptation 'sideways' is not one of nominal, yaw, yaw+position");
-  }
+  EXPECT_EQ(test::ErrorText<std::invalid_argument>([] { ParseViewAdaptation("sideways"); }),
+            "view adaptation 'sideways' is not one of nominal, yaw, yaw+position");
 }
 
 }  // namespace

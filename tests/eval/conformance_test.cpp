@@ -8,7 +8,7 @@
 
 #include "eval/evaluate.h"
 #include "global/planner.h"
-#include "world/generator.h"
+#include "testing/scenes.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -26,10 +26,7 @@ TEST_P(Conformance, PlansAreCoveringCollisionFreeAndRecomputeTheSame) {
   const GlobalPlanOptions options;
   const double radius = options.common.uav.radius_m;
   for (const Case c : {Case{1, 1}, Case{4, 1}, Case{5, 1}}) {
-    GeneratorOptions g;
-    g.config = c.config;
-    g.seed = c.seed;
-    const Scene scene = GenerateScene(g);
+    const Scene scene = test::GeneratedScene(c.config, c.seed);
     const Plan plan = PlanScene(scene, method, options);
     const std::string where = method + " on config " + std::to_string(c.config);
     EXPECT_EQ(plan.method, method);

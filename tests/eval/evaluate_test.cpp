@@ -8,7 +8,8 @@
 #include <random>
 
 #include "geometry/polygon.h"
-#include "world/generator.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -199,11 +200,7 @@ std::vector<CameraPose> PosesThroughObstacles(const Scene& s) {
 TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
   double occluded_total = 0.0;  // coverage the obstacles take away, summed over configs
   for (int config = 1; config <= 5; ++config) {
-    GeneratorOptions g;
-    g.config = config;
-    g.seed = 100 + config;
-    g.obstacles = 4;
-    const Scene s = GenerateScene(g);
+    const Scene s = test::GeneratedScene(config, 100 + config, 4);
     std::vector<CameraPose> poses = HandMadePoses(s, 100, config);
     for (const CameraPose& p : PosesThroughObstacles(s)) poses.push_back(p);
     double by_world[2] = {0, 0};
@@ -223,9 +220,7 @@ TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
 }
 
 TEST(Evaluate, PlanMetricsHandComputed) {
-  Scene room;
-  room.wall_height = 2.0;
-  room.boundary = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const Scene room = test::RectRoom(4, 4, 2.0);
   Plan plan;
   plan.viewpoints = {{0, -1, -1, Vec3(2, 2, 1), 0.0, 0.0},
                      {1, -1, -1, Vec3(2, 3, 1), kPi / 2, 0.0},
@@ -242,9 +237,7 @@ TEST(Evaluate, PlanMetricsHandComputed) {
 }
 
 TEST(Evaluate, RunSamplesTheCameraAndMeasuresClearance) {
-  Scene room;
-  room.wall_height = 2.0;
-  room.boundary = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  Scene room = test::RectRoom(4, 4, 2.0);
   room.obstacles.push_back({Vec3(3.0, 3.0, 0.0), Vec3(3.5, 3.5, 2.0)});
   asip::Run run;
   // Hover at (2, 2, 1) facing +x for 1 s, then fly to (2.8, 2.8, 1) facing +x.
@@ -267,12 +260,8 @@ TEST(Evaluate, RunSamplesTheCameraAndMeasuresClearance) {
 
 TEST(Evaluate, SettingsErrorsNameTheField) {
   nlohmann::ordered_json s = {{"camera", {{"hfov_deg", "wide"}}}};
-  try {
-    EvalOptionsFromSettings(s);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "settings.camera.hfov_deg: not a number");
-  }
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([&] { EvalOptionsFromSettings(s); }),
+            "settings.camera.hfov_deg: not a number");
   s = {{"cell_size_m", -1}};
   EXPECT_THROW(EvalOptionsFromSettings(s), std::runtime_error);
   s = {{"camera", {{"hfov_deg", 60.0}}}, {"cell_size_m", 0.05}};

@@ -12,6 +12,7 @@
 #include "geometry/polygon.h"
 #include "global/planner.h"
 #include "sim/mission.h"
+#include "testing/scenes.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -19,16 +20,11 @@ namespace {
 
 constexpr double kRadius = 0.3;  // UAV radius of the default options, m
 
-Scene Rect(double w, double h) {
-  Scene s;
-  s.boundary = {Vec2(0, 0), Vec2(w, 0), Vec2(w, h), Vec2(0, h)};
-  return s;
-}
+using test::RectRoom;
 
-Wall Open(const Polyline2& pts) { return Wall{pts, false, 0.2, "line"}; }
-Wall Block(const Vec2& lo, const Vec2& hi) {
-  return Wall{{lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())}, true, 0.2, "block"};
-}
+// An open wall and a block, each labelled with its kind.
+Wall Open(const Polyline2& pts) { return test::OpenWall(pts, "line"); }
+Wall Block(const Vec2& lo, const Vec2& hi) { return test::BlockWall(lo, hi, "block"); }
 
 // Every solid edge of the reference map: the boundary and each wall's outline.
 std::vector<std::pair<Vec2, Vec2>> SolidEdges(const Solids& solids) {
@@ -183,7 +179,7 @@ bool Listed(const SimResult& r, int id) {
 TEST(HostileWorlds, RoomWithoutADoorIsListedUnreachable) {
   // Two rooms split by a wall from boundary to boundary, the start in the left one; the right
   // room holds a column.
-  Scene s = Rect(20, 10);
+  Scene s = RectRoom(20, 10);
   s.walls = {Open({Vec2(10, 0), Vec2(10, 10)}), Block(Vec2(14, 4), Vec2(16, 6))};
   s.start = Vec3(2, 5, 1);
   s.has_start = true;
@@ -212,7 +208,7 @@ TEST(HostileWorlds, RoomWithoutADoorIsListedUnreachable) {
 }
 
 TEST(HostileWorlds, ViewpointInsideAHiddenBoxIsSkippedAndTheMissionEnds) {
-  Scene s = Rect(12, 8);
+  Scene s = RectRoom(12, 8);
   s.walls = {Open({Vec2(6, 2.5), Vec2(6, 5.5)})};
   s.start = Vec3(1, 1, 1);
   s.has_start = true;
@@ -255,9 +251,7 @@ Scene TwoRoomsAndACorridor() {
   Scene s;
   s.boundary = {Vec2(0, 0),  Vec2(8, 0),  Vec2(8, 3),  Vec2(14, 3), Vec2(14, 0), Vec2(22, 0),
                 Vec2(22, 8), Vec2(14, 8), Vec2(14, 5), Vec2(8, 5),  Vec2(8, 8),  Vec2(0, 8)};
-  s.start = Vec3(2, 4, 1);
-  s.has_start = true;
-  return s;
+  return test::WithStart(s, Vec3(2, 4, 1));
 }
 
 TEST(HostileWorlds, MappedBlockFillingTheCorridorCutsOffTheFarRoom) {
@@ -329,7 +323,7 @@ TEST(HostileWorlds, SingleWall) {
   // inside it, and the same segment with no thickness (valid: only negative ones are refused).
   for (int variant = 0; variant < 3; ++variant) {
     SCOPED_TRACE(variant);
-    Scene s = Rect(8, 6);
+    Scene s = RectRoom(8, 6);
     if (variant > 0) s.walls = {Open({Vec2(2, 3), Vec2(6, 3)})};
     if (variant == 2) s.walls[0].thickness = 0.0;
     ValidateScene(s);
@@ -347,7 +341,7 @@ TEST(HostileWorlds, SingleWall) {
 // A 45 x 45 lattice at 1.6 m of 0.6 m open walls (alternately along x and y) and 0.3 m
 // pillars, 2,000 pieces in a 75 m x 75 m hall.
 Scene TwoThousandWalls() {
-  Scene s = Rect(75.4, 75.4);
+  Scene s = RectRoom(75.4, 75.4);
   s.start = Vec3(0.8, 0.8, 1);
   s.has_start = true;
   for (int i = 0; i < 45 && s.walls.size() < 2000; ++i) {
