@@ -9,6 +9,8 @@
 
 #include "formats/json_util.h"
 #include "global/planner.h"
+#include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -16,12 +18,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    PlanOptionsFromJson(Json::parse(text), "p.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::ErrorText<InputError>([&] { PlanOptionsFromJson(Json::parse(text), "p.json"); });
 }
 
 // Calls f with the JSON pointer of every leaf (numbers, bools, arrays) of j.
@@ -41,9 +38,7 @@ TEST(PlanOptionsJson, DefaultsAndAPlansSettingsLoadBackUnchanged) {
   EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(PlanOptionsToJson(defaults), "p.json")),
             PlanOptionsToJson(defaults));
   // A plan records the common sections and its own method's: they load as they are.
-  Scene room;
-  room.wall_height = 3.0;
-  room.boundary = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  const Scene room = test::RectRoom(6, 4);
   for (const std::string method : {"asip", "flat", "fc-style", "hcpp-style"}) {
     const Plan plan = PlanScene(room, method, defaults);
     ASSERT_TRUE(plan.settings.contains(method)) << plan.settings.dump();

@@ -10,6 +10,7 @@
 
 #include "config/plan_options_json.h"
 #include "formats/json_util.h"
+#include "testing/errors.h"
 
 namespace asip {
 namespace {
@@ -17,14 +18,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string ErrorOf(const std::string& text, const SimOptions& base = {}) {
-  try {
-    SimOptionsFromJson(Json::parse(text), "cfg.json", base);
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
-    return msg;
-  }
-  return "(no error)";
+  return test::OneLineErrorText<InputError>(
+      [&] { SimOptionsFromJson(Json::parse(text), "cfg.json", base); });
 }
 
 Json RoundTrip(const SimOptions& o) {
@@ -192,12 +187,8 @@ TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
 }
 
 TEST(SimOptionsJson, LoadNamesTheMissingFile) {
-  try {
-    LoadSimOptions("/nonexistent/sim.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/sim.json: no such file");
-  }
+  EXPECT_EQ(test::ErrorText<InputError>([] { LoadSimOptions("/nonexistent/sim.json"); }),
+            "/nonexistent/sim.json: no such file");
 }
 
 // The readers' shared helpers take 64-bit integers exactly (the plan's seeds too).
@@ -205,13 +196,10 @@ TEST(OptionsJsonHelpers, SixtyFourBitIntegers) {
   const GlobalPlanOptions o =
       PlanOptionsFromJson(Json::parse(R"({"asip": {"seed": 3000000000}})"), "p.json");
   EXPECT_EQ(o.asip.seed, 3000000000u);
-  try {
-    PlanOptionsFromJson(Json::parse(R"({"asip": {"tsp_iterations": -2}})"), "p.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "p.json: asip.tsp_iterations: -2 is outside [-1, 1000000000000]");
-  }
+  EXPECT_EQ(test::ErrorText<InputError>([] {
+              PlanOptionsFromJson(Json::parse(R"({"asip": {"tsp_iterations": -2}})"), "p.json");
+            }),
+            "p.json: asip.tsp_iterations: -2 is outside [-1, 1000000000000]");
 }
 
 }  // namespace

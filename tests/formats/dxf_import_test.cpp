@@ -6,12 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "formats/dxf_chains.h"
 #include "formats/json_util.h"
 #include "geometry/polygon.h"
+#include "testing/errors.h"
+#include "testing/files.h"
 
 namespace asip {
 namespace {
@@ -19,25 +20,12 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string ErrorOf(const std::string& path, const DxfImportOptions& o = {}) {
-  try {
-    ImportDxf(path, o);
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  return "(no error)";
+  return test::OneLineErrorText<InputError>([&] { ImportDxf(path, o); });
 }
 
 class Dxf : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("asip_dxf_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
+  std::string P(const std::string& name) const { return dir_.File(name); }
 
   // A 10 x 8 m room in millimetres ($INSUNITS 4): the boundary as four LINEs with a 2 mm gap
   // at one corner, a CIRCLE column, an open L wall as an LWPOLYLINE, a rounded block as an
@@ -76,10 +64,8 @@ class Dxf : public ::testing::Test {
     dw->close();
     return P(name);
   }
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
-  fs::path dir_;
+  void Write(const std::string& name, const std::string& text) const { dir_.Write(name, text); }
+  const test::TempDir dir_{"asip_dxf_" + test::TestName()};
 };
 
 double Area(const Polyline2& p) { return std::abs(SignedArea(p)); }

@@ -5,16 +5,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "formats/dxf_import.h"
 #include "formats/json_util.h"
 #include "formats/plan_json.h"
 #include "formats/ros_map.h"
 #include "formats/scene_json.h"
-#include "test_files.h"
+#include "testing/files.h"
 
 namespace asip {
 namespace {
@@ -40,12 +38,6 @@ std::vector<fs::path> InputsOf(const std::string& target) {
 
 class FuzzInputs : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("asip_fuzzreg_" + GetParam());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Loads `file` with `load`, which reads the file written at `path`; an InputError must be
   // one line starting with one of `names`.
   void Expect(const fs::path& file, const std::function<void()>& load,
@@ -63,11 +55,7 @@ class FuzzInputs : public ::testing::TestWithParam<std::string> {
       ADD_FAILURE() << "not an InputError: " << e.what();
     }
   }
-  std::string Put(const std::string& name, const std::string& bytes) const {
-    std::ofstream(dir_ / name, std::ios::binary) << bytes;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
+  const test::TempDir dir_{"asip_fuzzreg_" + GetParam()};
 };
 
 TEST_P(FuzzInputs, LoadOrOneLineInputError) {
@@ -83,8 +71,8 @@ TEST_P(FuzzInputs, LoadOrOneLineInputError) {
     } else if (target == "ros_map") {
       // As in fuzz/ros_map_fuzz.cpp: the YAML, a NUL byte, the image.
       const size_t nul = bytes.find('\0');
-      Put("map.pgm", nul == std::string::npos ? "" : bytes.substr(nul + 1));
-      const std::string yaml = Put("map.yaml", bytes.substr(0, nul));
+      dir_.Write("map.pgm", nul == std::string::npos ? "" : bytes.substr(nul + 1));
+      const std::string yaml = dir_.Write("map.yaml", bytes.substr(0, nul));
       std::string image = yaml;
       try {
         image = Printable(ParseRosMapYaml(bytes.substr(0, nul), yaml).image, 4096);
@@ -92,7 +80,7 @@ TEST_P(FuzzInputs, LoadOrOneLineInputError) {
       }
       Expect(f, [&] { ImportRosMap(yaml); }, {yaml, image});
     } else {
-      const std::string path = Put("plan.dxf", bytes);
+      const std::string path = dir_.Write("plan.dxf", bytes);
       Expect(f, [&] { ImportDxf(path); }, {path});
     }
   }

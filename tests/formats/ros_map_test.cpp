@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "formats/json_util.h"
 #include "formats/raster_outline.h"
 #include "geometry/polygon.h"
+#include "testing/errors.h"
+#include "testing/files.h"
 
 namespace asip {
 namespace {
@@ -19,31 +20,18 @@ namespace fs = std::filesystem;
 const std::string kRoom = std::string(ASIP_TEST_DATA_DIR) + "/ros_room.yaml";
 
 std::string ErrorOf(const std::string& yaml_path, const RosMapImportOptions& o = {}) {
-  try {
-    ImportRosMap(yaml_path, o);
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  return "(no error)";
+  return test::OneLineErrorText<InputError>([&] { ImportRosMap(yaml_path, o); });
 }
 
-class TempDir : public ::testing::Test {
+// A folder holding the hand-made map's image as room.pgm, for YAML files written beside it.
+class RosMapFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("asip_ros_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-    fs::copy_file(std::string(ASIP_TEST_DATA_DIR) + "/ros_room.pgm", dir_ / "room.pgm",
+    fs::copy_file(std::string(ASIP_TEST_DATA_DIR) + "/ros_room.pgm", dir_.path() / "room.pgm",
                   fs::copy_options::overwrite_existing);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Yaml(const std::string& text) {
-    std::ofstream(dir_ / "m.yaml") << text;
-    return (dir_ / "m.yaml").string();
-  }
-  fs::path dir_;
+  std::string Yaml(const std::string& text) { return dir_.Write("m.yaml", text); }
+  const test::TempDir dir_{"asip_ros_" + test::TestName()};
 };
 
 // The hand-made map is coarse (0.1 m): passages down to 0.3 m are kept.
@@ -108,7 +96,7 @@ TEST(RosMap, SpeckThresholdWallHeightAndStart) {
   EXPECT_NE(ErrorOf(kRoom, o).find("outside the map image"), std::string::npos);
 }
 
-TEST_F(TempDir, YamlErrorsNameTheLine) {
+TEST_F(RosMapFiles, YamlErrorsNameTheLine) {
   const std::string good = "image: room.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n";
   EXPECT_NO_THROW(ImportRosMap(Yaml(good)));
   EXPECT_NE(ErrorOf(Yaml("image: room.pgm\norigin: [0, 0, 0]\n"))
@@ -131,17 +119,17 @@ TEST_F(TempDir, YamlErrorsNameTheLine) {
   EXPECT_NE(ErrorOf(Yaml("image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"))
                 .find("image: no such file"),
             std::string::npos);
-  std::ofstream(dir_ / "junk.pgm") << "not an image";
+  dir_.Write("junk.pgm", "not an image");
   EXPECT_NE(ErrorOf(Yaml("image: junk.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"))
                 .find("junk.pgm: not a PGM, PNG or BMP image"),
             std::string::npos);
 }
 
-TEST_F(TempDir, NegateAndColourPng) {
+TEST_F(RosMapFiles, NegateAndColourPng) {
   // A negated colour PNG: black is free, white occupied; a 2 m square room.
   cv::Mat img(22, 22, CV_8UC3, cv::Scalar(255, 255, 255));
   img(cv::Rect(1, 1, 20, 20)).setTo(cv::Scalar(0, 0, 0));
-  cv::imwrite((dir_ / "neg.png").string(), img);
+  cv::imwrite(dir_.File("neg.png"), img);
   const Scene s =
       ImportRosMap(Yaml("image: neg.png\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"));
   EXPECT_NEAR(std::abs(SignedArea(s.boundary)), 1.9 * 1.9, 1e-6);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "formats/json_util.h"
+#include "testing/errors.h"
 
 namespace asip {
 namespace {
@@ -22,14 +23,7 @@ const char* kGood = R"({
 })";
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    SceneFromJsonText(text, "s.json");
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
-    return msg;
-  }
-  return "(no error)";
+  return test::OneLineErrorText<InputError>([&] { SceneFromJsonText(text, "s.json"); });
 }
 
 // kGood with `from` replaced by `to` (which must occur exactly once).
@@ -114,18 +108,10 @@ TEST(SceneJson, LimitsAreRefused) {
 }
 
 TEST(SceneJson, FileErrors) {
-  try {
-    LoadScene("/nonexistent/scene.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/scene.json: no such file");
-  }
-  try {
-    LoadScene("/tmp");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/tmp: is a directory, not a file");
-  }
+  EXPECT_EQ(test::ErrorText<InputError>([] { LoadScene("/nonexistent/scene.json"); }),
+            "/nonexistent/scene.json: no such file");
+  EXPECT_EQ(test::ErrorText<InputError>([] { LoadScene("/tmp"); }),
+            "/tmp: is a directory, not a file");
 }
 
 }  // namespace

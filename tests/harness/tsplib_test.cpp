@@ -10,18 +10,14 @@
 #include <stdexcept>
 
 #include "harness/bench_tsp.h"
+#include "testing/errors.h"
 
 namespace asip {
 namespace {
 
 std::string ErrorOf(const std::string& text, const std::string& source = "x.tsp") {
   std::istringstream in(text);
-  try {
-    ParseTsplib(in, source);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::ErrorText<std::runtime_error>([&] { ParseTsplib(in, source); });
 }
 
 TEST(TsplibTest, ReadsEuc2dWithNintRounding) {
@@ -85,12 +81,8 @@ TEST(TsplibTest, ReadsOptimaAndRejectsBadLines) {
   EXPECT_EQ(optima.at("berlin52"), 7542.0);
   EXPECT_EQ(optima.at("ft53"), 6905.0);
   std::istringstream bad("a : 1\nb 2\n");
-  try {
-    ParseTsplibOptima(bad, "optimal.txt");
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "optimal.txt:2: expected 'name : length', got 'b 2'");
-  }
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([&] { ParseTsplibOptima(bad, "optimal.txt"); }),
+            "optimal.txt:2: expected 'name : length', got 'b 2'");
 }
 
 std::string SharedTsplibDir() {
@@ -148,12 +140,8 @@ TEST(TsplibTest, SolvesRealInstancesCloseToTheirOptima) {
 }
 
 TEST(TsplibTest, BenchRejectsAMissingFolder) {
-  try {
-    RunTspBench("/nonexistent/tsplib");
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/tsplib: not a folder");
-  }
+  EXPECT_EQ(test::ErrorText<std::runtime_error>([] { RunTspBench("/nonexistent/tsplib"); }),
+            "/nonexistent/tsplib: not a folder");
   EXPECT_THROW(ListTspBenchFiles("/nonexistent/tsplib"), std::runtime_error);
 }
 
