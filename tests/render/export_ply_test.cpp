@@ -7,18 +7,13 @@
 #include <algorithm>
 #include <sstream>
 
+#include "testing/scenes.h"
+
 namespace asip {
 namespace {
 
-Scene Room() {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
-  return s;
-}
-
 TEST(ExportPly, HeaderAndElementCounts) {
-  const Scene s = Room();
+  const Scene s = test::RectRoom(4, 4, 2.0);
   const Plan plan = [] {
     Plan p;
     p.viewpoints = {{0, -1, -1, {2, 2, 1}, 0.0, 0.0}, {1, -1, -1, {2, 2, 1}, kPi, 0.0}};

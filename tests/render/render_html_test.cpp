@@ -11,6 +11,9 @@
 #include "formats/json_util.h"
 #include "render/figure.h"
 #include "render/viewer_assets.h"
+#include "testing/errors.h"
+#include "testing/files.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
@@ -19,14 +22,9 @@ namespace fs = std::filesystem;
 
 // 6 m x 4 m, 2 m high, a 1 m block, one hidden obstacle.
 Scene Room() {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-  s.walls.push_back({{{3, 1.5}, {4, 1.5}, {4, 2.5}, {3, 2.5}}, true, 0.2, ""});
+  Scene s = test::BlockRoom();
   s.obstacles.push_back({{1, 2.5, 0}, {1.5, 3, 1}});
-  s.start = {0.5, 0.5, 1.0};
-  s.has_start = true;
-  return s;
+  return test::WithStart(s, {0.5, 0.5, 1.0});
 }
 
 Plan TwoViewpoints() {
@@ -154,14 +152,9 @@ TEST(RenderHtml, PageIsSelfContainedWithTheDataAndTheReadyFlag) {
 TEST(RenderHtml, ABuildWithoutTheViewerSaysSo) {
   if (viewer_assets::Embedded()) GTEST_SKIP() << "this build embeds the 3D viewer";
   const Scene s = Room();
-  try {
-    RenderHtmlViewer(s, nullptr, Coarse(), {});
-    FAIL() << "no error without the viewer";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "this asip is built without the 3D viewer (ASIP_BUILD_VIEWER=OFF): render .svg "
-                 "or .png");
-  }
+  EXPECT_EQ(test::ErrorText<InputError>([&] { RenderHtmlViewer(s, nullptr, Coarse(), {}); }),
+            "this asip is built without the 3D viewer (ASIP_BUILD_VIEWER=OFF): render .svg "
+            "or .png");
 }
 
 TEST(RenderHtml, JsonForScriptEscapesEveryOpeningBracket) {
@@ -173,22 +166,16 @@ TEST(RenderHtml, JsonForScriptEscapesEveryOpeningBracket) {
 
 TEST(RenderHtml, WriteFigureWritesTheViewerForHtml) {
   if (!viewer_assets::Embedded()) GTEST_SKIP() << "built without the 3D viewer";
-  const fs::path dir = fs::temp_directory_path() / "asip_render_html_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test::TempDir dir("asip_render_html_test");
   const Scene s = Room();
   const PlanOrRun input = TwoViewpoints();
-  WriteFigure((dir / "view.HTML").string(), s, &input, Coarse(), "t");
-  const std::string page = ReadFileText((dir / "view.HTML").string());
+  WriteFigure(dir.File("view.HTML"), s, &input, Coarse(), "t");
+  const std::string page = ReadFileText(dir.File("view.HTML"));
   EXPECT_NE(page.find("window.ASIP_READY"), std::string::npos);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  try {
-    WriteFigure((dir / "view.htm").string(), s, &input, Coarse(), "t");
-    FAIL() << "no error for .htm";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("supported: .svg, .png, .html"), std::string::npos);
-  }
-  fs::remove_all(dir);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+  const std::string htm = test::ErrorText<InputError>(
+      [&] { WriteFigure(dir.File("view.htm"), s, &input, Coarse(), "t"); });
+  EXPECT_NE(htm.find("supported: .svg, .png, .html"), std::string::npos);
 }
 
 }  // namespace

@@ -11,21 +11,15 @@
 #include "formats/json_util.h"
 #include "render/figure.h"
 #include "render/render_svg.h"
+#include "testing/files.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
 namespace fs = std::filesystem;
 
-Scene RoomWithBlock() {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-  s.walls.push_back({{{3, 1.5}, {4, 1.5}, {4, 2.5}, {3, 2.5}}, true, 0.2, ""});
-  s.start = {1, 1, 1};
-  s.has_start = true;
-  return s;
-}
+Scene RoomWithBlock() { return test::WithStart(test::BlockRoom(), {1, 1, 1}); }
 
 cv::Mat Decode(const std::string& png) {
   const std::vector<uint8_t> bytes(png.begin(), png.end());
@@ -76,16 +70,14 @@ TEST(RenderPng, PlanShowsSeenFacesAndPath) {
 }
 
 TEST(RenderPng, WriteFigureDispatchesOnTheExtension) {
-  const fs::path dir = fs::temp_directory_path() / "asip_render_png_test";
-  fs::create_directories(dir);
+  const test::TempDir dir("asip_render_png_test");
   const Scene s = RoomWithBlock();
-  WriteFigure((dir / "a.PNG").string(), s, nullptr, {}, "t");
-  WriteFigure((dir / "a.svg").string(), s, nullptr, {}, "t");
-  EXPECT_EQ(ReadFileText((dir / "a.PNG").string()).substr(1, 3), "PNG");
-  EXPECT_EQ(ReadFileText((dir / "a.svg").string()).rfind("<svg", 0), 0u);
-  EXPECT_THROW(WriteFigure((dir / "a.gif").string(), s, nullptr, {}, "t"), InputError);
-  EXPECT_FALSE(fs::exists(dir / "a.gif"));
-  fs::remove_all(dir);
+  WriteFigure(dir.File("a.PNG"), s, nullptr, {}, "t");
+  WriteFigure(dir.File("a.svg"), s, nullptr, {}, "t");
+  EXPECT_EQ(ReadFileText(dir.File("a.PNG")).substr(1, 3), "PNG");
+  EXPECT_EQ(ReadFileText(dir.File("a.svg")).rfind("<svg", 0), 0u);
+  EXPECT_THROW(WriteFigure(dir.File("a.gif"), s, nullptr, {}, "t"), InputError);
+  EXPECT_FALSE(fs::exists(dir.path() / "a.gif"));
 }
 
 }  // namespace

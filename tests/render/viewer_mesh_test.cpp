@@ -7,16 +7,15 @@
 
 #include <map>
 
+#include "testing/scenes.h"
+
 namespace asip {
 namespace {
 
 // A 2 m x 2 m room, 1 m high, cut into 0.5 m cells: 4 faces x 4 columns x 2 rows.
 CoverageMap SmallRoom() {
-  Scene s;
-  s.wall_height = 1.0;
-  s.boundary = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   CoverageMap m;
-  m.surface = BuildTargetSurface(s, 0.5);
+  m.surface = BuildTargetSurface(test::RectRoom(2, 2, 1.0), 0.5);
   m.seen.assign(m.surface.cell_count(), 0);
   return m;
 }
@@ -130,11 +129,8 @@ TEST(ViewerMesh, ShareStatesFollowTheFigureRamp) {
 }
 
 TEST(ViewerMesh, PlannedSceneRectanglesCoverTargetsWithTheEvaluatorsSeenArea) {
-  Scene s;
-  s.wall_height = 2.0;
-  s.boundary = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-  s.walls.push_back({{{3, 1.5}, {4, 1.5}, {4, 2.5}, {3, 2.5}}, true, 0.2, ""});
-  s.walls.push_back({{{1, 3}, {2.5, 3}}, false, 0.2, ""});
+  Scene s = test::BlockRoom();
+  s.walls.push_back(test::OpenWall({{1, 3}, {2.5, 3}}));
   Plan plan;
   plan.viewpoints = {{0, -1, -1, {1.5, 1.0, 1.0}, 0.3, 0.0},
                      {1, -1, -1, {5.0, 3.0, 1.0}, 2.5, 0.0}};
