@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "test_files.h"
+#include "testing/files.h"
 
 namespace {
 
@@ -377,15 +377,11 @@ std::vector<BadInput> Catalogue() {
 class BadInputCase : public ::testing::TestWithParam<BadInput> {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("asip_bad_" + GetParam().name);
-    fs::remove_all(root_);
-    in_ = root_ / "in";
-    out_ = root_ / "out";
     fs::create_directories(in_);
     fs::create_directories(out_);
   }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_, in_, out_;
+  const asip::test::TempDir root_{"asip_bad_" + GetParam().name};
+  const fs::path in_ = root_.path() / "in", out_ = root_.path() / "out";
 };
 
 TEST_P(BadInputCase, OneLineStatusTwoNoOutput) {
@@ -398,7 +394,7 @@ TEST_P(BadInputCase, OneLineStatusTwoNoOutput) {
     }
   }
   if (c.setup) c.setup(in_);
-  const fs::path out_txt = root_ / "stdout.txt", err_txt = root_ / "stderr.txt";
+  const fs::path out_txt = root_.File("stdout.txt"), err_txt = root_.File("stderr.txt");
   const std::string cmd = std::string(ASIP_BIN) + " " + Expand(c.args, in_, out_) + " >" +
                           out_txt.string() + " 2>" + err_txt.string() + " </dev/null";
   const auto t0 = std::chrono::steady_clock::now();

@@ -5,12 +5,11 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "render/viewer_assets.h"
-#include "test_files.h"
+#include "testing/files.h"
 
 namespace {
 
@@ -25,17 +24,8 @@ using asip::test::Slurp;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("asip_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   Result Run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const fs::path out = P("stdout.txt"), err = P("stderr.txt");
     const std::string cmd = std::string(ASIP_BIN) + " " + args + " >" + out.string() + " 2>" +
                             err.string() + " </dev/null";
     const int raw = std::system(cmd.c_str());
@@ -45,17 +35,15 @@ class Cli : public ::testing::Test {
     r.err = Slurp(err);
     return r;
   }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
+  std::string P(const std::string& name) const { return dir_.File(name); }
+  void Write(const std::string& name, const std::string& text) const { dir_.Write(name, text); }
   // Checks the SPEC's error behaviour: status 2, exactly one line on stderr, with `text`.
   void ExpectError(const Result& r, const std::string& text) const {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
   }
-  fs::path dir_;
+  const asip::test::TempDir dir_{"asip_cli_" + asip::test::TestName()};
 };
 
 const char* kRoom = R"({"format": "asip-scene/1", "wall_height": 2.0,
@@ -109,7 +97,7 @@ TEST_F(Cli, BadScenesGiveOneLineAndStatusTwo) {
   EXPECT_FALSE(fs::exists(P("x.svg")));
   ExpectError(Run("evaluate " + P("missing.json") + " " + P("plan.json")),
               "missing.json: no such file");
-  ExpectError(Run("evaluate " + dir_.string() + " " + P("plan.json")), "is a directory");
+  ExpectError(Run("evaluate " + dir_.path().string() + " " + P("plan.json")), "is a directory");
 }
 
 TEST_F(Cli, EveryKindOfBadSceneFailsCleanlyInEveryCommand) {
@@ -142,7 +130,7 @@ TEST_F(Cli, EveryKindOfBadSceneFailsCleanlyInEveryCommand) {
     EXPECT_FALSE(fs::exists(P("out.json")));
   }
   // Nothing but the inputs was left in the folder (no temporary files either).
-  for (const auto& e : fs::directory_iterator(dir_)) {
+  for (const auto& e : fs::directory_iterator(dir_.path())) {
     const std::string f = e.path().filename().string();
     EXPECT_TRUE(f.rfind("bad", 0) == 0 || f == "plan.json" || f.rfind("std", 0) == 0) << f;
   }

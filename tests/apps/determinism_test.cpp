@@ -4,10 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include "test_files.h"
+#include "testing/files.h"
 
 namespace {
 
@@ -17,19 +16,12 @@ using asip::test::Slurp;
 
 class Determinism : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / "asip_determinism";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   int Run(const std::string& args) {
-    const std::string cmd =
-        std::string(ASIP_BIN) + " " + args + " >" + (dir_ / "out.txt").string() + " 2>&1";
+    const std::string cmd = std::string(ASIP_BIN) + " " + args + " >" + P("out.txt") + " 2>&1";
     return std::system(cmd.c_str());
   }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string P(const std::string& name) const { return dir_.File(name); }
+  const asip::test::TempDir dir_{"asip_determinism"};
 };
 
 TEST_F(Determinism, PlanAndRunFilesAreByteIdentical) {
