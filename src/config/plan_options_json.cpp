@@ -61,9 +61,18 @@ Json PlanOptionsToJson(const GlobalPlanOptions& o) {
 GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, GlobalPlanOptions o) {
   try {
     RequireObject(j, "(top level)");
-    // Every key a plan records, for any method (`clustering` is recorded but set by the method).
-    static const Json kKnown = PlanOptionsToJson(GlobalPlanOptions{});
+    // Every key a plan records, for any method (`clustering` is recorded but set by the method),
+    // and the `timing` record of a plan written without timings, which plans nothing.
+    static const Json kKnown = [] {
+      Json k = PlanOptionsToJson(GlobalPlanOptions{});
+      k["timing"] = "omitted";
+      return k;
+    }();
     io_internal::RejectUnknownKeys(j, "", kKnown);
+    if (j.contains("timing") && j.at("timing") != "omitted") {
+      throw JsonPathError("timing",
+                          "takes only \"omitted\" (the record of a plan written without timings)");
+    }
     if (j.contains("camera")) {
       try {
         o.common.camera = CameraFromJson(nlohmann::json(j.at("camera")), o.common.camera);

@@ -48,6 +48,22 @@ TEST(PlanOptionsJson, DefaultsAndAPlansSettingsLoadBackUnchanged) {
   }
 }
 
+// A plan written with --no-timing records `timing: "omitted"` in its settings; the settings
+// still load back as a config (the key says nothing about planning and is ignored), and any
+// other value of it is refused as a misspelt setting would be.
+TEST(PlanOptionsJson, SettingsOfAPlanWithoutTimingsLoadBack) {
+  const GlobalPlanOptions defaults;
+  Plan plan = PlanScene(test::RectRoom(6, 4), "asip", defaults);
+  OmitTimings(&plan);
+  ASSERT_EQ(plan.settings["timing"], "omitted");
+  EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(plan.settings, "p.json")),
+            PlanOptionsToJson(defaults));
+  EXPECT_EQ(
+      test::ErrorText<InputError>(
+          [] { PlanOptionsFromJson(Json::parse(R"({"timing": "all"})"), "p.json"); }),
+      "p.json: timing: takes only \"omitted\" (the record of a plan written without timings)");
+}
+
 // Each recorded leaf, changed within its range, comes back changed: no key is recorded and
 // then ignored by the reader (the method's own `clustering` switch excepted).
 TEST(PlanOptionsJson, EveryRecordedKeyIsRead) {
