@@ -10,12 +10,11 @@
 #include "commands.h"
 #include "config/plan_options_json.h"
 #include "config/sim_options_json.h"
-#include "eval/run_metrics.h"
 #include "formats/json_util.h"
 #include "harness/mission_report.h"
+#include "harness/occlusion_figures.h"
 #include "harness/occlusion_report.h"
 #include "progress.h"
-#include "render/figure.h"
 
 namespace asip::cli {
 
@@ -64,28 +63,6 @@ void Run(const MissionArgs& a, bool soak) {
     PrintMissionBenchTable(report, std::cout);
   }
   if (!a.json.empty()) WriteFileAtomic(a.json, MissionBenchToJson(report, o).dump(2) + "\n");
-}
-
-// Scenario 0 flown nominal and adaptive, as two top-view figures and the run files.
-void WriteOcclusionFigures(const OcclusionBenchOptions& o, const OcclusionScenario& s,
-                           const std::string& dir) {
-  const OcclusionSetup setup = BuildOcclusionSetup(o, s);
-  for (ViewAdaptation mode : {ViewAdaptation::kNominal, ViewAdaptation::kYaw}) {
-    SimOptions so = o.sim;
-    so.view.adaptation = mode;  // whatever the config's mode
-    SimResult r = RunMission(setup.truth, setup.window, so);
-    const RunMetrics m = FillRunMetrics(setup.truth, &r);
-    const PlanOrRun input{r.run};
-    const std::string name = mode == ViewAdaptation::kNominal ? "nominal" : "adaptive";
-    WriteFigure(dir + "/occlusion_" + name + ".svg", setup.truth, &input,
-                EvalOptionsFromSettings(r.run.settings),
-                fmt::format("occlusion scenario {}: {} view angle, occluded region {:.0f} % seen",
-                            s.index, name, 100 * std::max(0.0, m.occluded_region_coverage)));
-    WriteFigure(dir + "/occlusion_" + name + ".png", setup.truth, &input,
-                EvalOptionsFromSettings(r.run.settings),
-                fmt::format("occlusion scenario {}: {} view angle, occluded region {:.0f} % seen",
-                            s.index, name, 100 * std::max(0.0, m.occluded_region_coverage)));
-  }
 }
 
 void AddBenchOcclusion(CLI::App& bench) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -20,6 +21,12 @@ namespace asip {
 
 std::vector<ViewAdaptation> OcclusionModes() {
   return {ViewAdaptation::kNominal, ViewAdaptation::kYaw, ViewAdaptation::kYawAndPosition};
+}
+
+SimOptions OcclusionSimOptions(const SimOptions& sim, ViewAdaptation mode) {
+  SimOptions so = sim;
+  so.view.adaptation = mode;
+  return so;
 }
 
 namespace {
@@ -79,11 +86,41 @@ double OccludedArea(const WindowViews& v) {
   return area;
 }
 
+// The fraction of what the window was meant to see (its nominal poses in the reference map)
+// that the flight saw.
+double WindowCoverage(const WindowViews& views, const CoverageMap& run_map) {
+  const CoverageMap& ref = views.ref;
+  double want = 0.0, got = 0.0;
+  for (size_t i = 0; i < ref.seen.size(); ++i) {
+    if (!ref.seen[i]) continue;
+    want += ref.surface.CellArea(i);
+    if (run_map.seen[i]) got += ref.surface.CellArea(i);
+  }
+  return want > 0 ? got / want : 0.0;
+}
+
+// The fraction of the occluded region that some yaw could have seen from the positions flown:
+// each camera sample turned to 8 yaws 45 deg apart.
+double AnyYawBound(const Scene& truth, const Run& run, const WindowViews& views,
+                   const EvalOptions& eo) {
+  std::vector<CameraPose> turned;
+  for (const CameraPose& c : SampleTrajectory(run.trajectory, eo.camera_rate_hz)) {
+    for (int k = 0; k < 8; ++k) turned.push_back({c.p, c.yaw + k * kPi / 4, c.pitch});
+  }
+  const CoverageMap any = ComputeCoverage(truth, turned, true, eo);
+  const CoverageMap& ref = views.ref;
+  double occluded = 0.0, reachable = 0.0;
+  for (size_t i = 0; i < ref.seen.size(); ++i) {
+    if (!views.Occluded(i)) continue;
+    occluded += ref.surface.CellArea(i);
+    if (any.seen[i]) reachable += ref.surface.CellArea(i);
+  }
+  return occluded > 0 ? reachable / occluded : 0.0;
+}
+
 OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& setup,
                        const WindowViews& views, ViewAdaptation mode, const EvalOptions& eo) {
-  SimOptions so = o.sim;
-  so.view.adaptation = mode;
-  SimResult r = RunMission(setup.truth, setup.window, so);
+  SimResult r = RunMission(setup.truth, setup.window, OcclusionSimOptions(o.sim, mode));
   const RunMetrics m = FillRunMetrics(setup.truth, &r);
   OcclusionFlight f;
   f.occluded_region_coverage = std::max(0.0, m.occluded_region_coverage);
@@ -95,31 +132,145 @@ OcclusionFlight FlyOne(const OcclusionBenchOptions& o, const OcclusionSetup& set
   f.unreachable = static_cast<int>(r.unreachable.size());
   f.position_shifts = r.position_shifts;
   f.mean_decision_ms = r.view_decisions > 0 ? 1e3 * r.view_decision_time_s / r.view_decisions : 0;
-  // Coverage of what the window was meant to see.
   CoverageMap run_map;
   EvaluateRun(setup.truth, r.run, eo, &run_map);
-  const CoverageMap& ref = views.ref;
-  double want = 0.0, got = 0.0;
-  for (size_t i = 0; i < ref.seen.size(); ++i) {
-    if (!ref.seen[i]) continue;
-    want += ref.surface.CellArea(i);
-    if (run_map.seen[i]) got += ref.surface.CellArea(i);
-  }
-  f.window_coverage = want > 0 ? got / want : 0.0;
-  // What any yaw could have seen of the occluded region from the positions flown.
-  std::vector<CameraPose> turned;
-  for (const CameraPose& c : SampleTrajectory(r.run.trajectory, eo.camera_rate_hz)) {
-    for (int k = 0; k < 8; ++k) turned.push_back({c.p, c.yaw + k * kPi / 4, c.pitch});
-  }
-  const CoverageMap any = ComputeCoverage(setup.truth, turned, true, eo);
-  double occluded = 0.0, reachable = 0.0;
-  for (size_t i = 0; i < ref.seen.size(); ++i) {
-    if (!views.Occluded(i)) continue;
-    occluded += ref.surface.CellArea(i);
-    if (any.seen[i]) reachable += ref.surface.CellArea(i);
-  }
-  f.any_yaw_bound = occluded > 0 ? reachable / occluded : 0.0;
+  f.window_coverage = WindowCoverage(views, run_map);
+  f.any_yaw_bound = AnyYawBound(setup.truth, r.run, views, eo);
   return f;
+}
+
+void CheckOptions(const OcclusionBenchOptions& o) {
+  if (o.scenarios < 1 || o.window < 0 || o.threads < 1 || o.configs.empty() ||
+      !(o.box_side_min_m > 0 && o.box_side_min_m <= o.box_side_max_m) ||
+      !(o.box_height_min_m > 0 && o.box_height_min_m <= o.box_height_max_m) ||
+      !(o.wall_gap_min_m >= 0 && o.wall_gap_min_m <= o.wall_gap_max_m)) {
+    throw std::invalid_argument(
+        "bench occlusion: scenarios >= 1, window >= 0, threads >= 1, configs non-empty and "
+        "ordered positive size ranges are required");
+  }
+}
+
+// The scene a few candidates in a row are drawn in, with its plan and the queries on it.
+struct CandidateScene {
+  int config = 0;
+  uint64_t seed = 0;
+  Scene scene;
+  Plan plan;
+  std::unique_ptr<Solids> solids;
+  std::unique_ptr<RayCaster> caster;
+};
+
+void DrawScene(const OcclusionBenchOptions& o, std::mt19937_64& rng, CandidateScene* c) {
+  c->config = o.configs[static_cast<size_t>(Index(rng, static_cast<int>(o.configs.size())))];
+  c->seed = rng() % 1000000 + 1;
+  c->scene = MakeScene(c->config, c->seed);
+  c->plan = PlanScene(c->scene, "asip", o.plan);
+  c->solids = std::make_unique<Solids>(c->scene);
+  c->caster = std::make_unique<RayCaster>(BuildOcclusion(c->scene, WorldKind::kReference));
+}
+
+// A candidate box: its footprint sides as drawn, and the box rounded to whole mm.
+struct DrawnBox {
+  Box box;
+  double side_x_m = 0.0, side_y_m = 0.0;
+};
+
+// A box of drawn size between viewpoint `vp` and the wall it looks at, a drawn gap before the
+// wall and a drawn offset to the side; none when the viewpoint looks at no wall within 20 m.
+// The sizes are drawn either way, so that the draws that follow do not depend on it.
+std::optional<DrawnBox> DrawBox(const OcclusionBenchOptions& o, const RayCaster& caster,
+                                const Viewpoint& vp, std::mt19937_64& rng) {
+  const Vec3 fwd(std::cos(vp.yaw), std::sin(vp.yaw), 0.0);
+  const Vec3 side(-fwd.y(), fwd.x(), 0.0);
+  const RayHit hit = caster.Cast(vp.p, fwd, 20.0);
+  const double sx = Uniform(rng, o.box_side_min_m, o.box_side_max_m);
+  const double sy = Uniform(rng, o.box_side_min_m, o.box_side_max_m);
+  const double h = Uniform(rng, o.box_height_min_m, o.box_height_max_m);
+  const double gap = Uniform(rng, o.wall_gap_min_m, o.wall_gap_max_m);
+  const double lateral = Uniform(rng, -o.lateral_max_m, o.lateral_max_m);
+  if (!hit.hit()) return std::nullopt;
+  // Half extent of the box along the viewing direction.
+  const double half_along = 0.5 * (std::abs(fwd.x()) * sx + std::abs(fwd.y()) * sy);
+  const Vec3 c = vp.p + fwd * (hit.range - gap - half_along) + side * lateral;
+  DrawnBox d{
+      {Vec3(c.x() - sx / 2, c.y() - sy / 2, 0.0), Vec3(c.x() + sx / 2, c.y() + sy / 2, h)}, sx, sy};
+  for (Vec3* v : {&d.box.min, &d.box.max}) {  // whole mm, like the generator's files
+    *v = (*v * 1000.0).array().round() / 1000.0;
+  }
+  return d;
+}
+
+// A corner, an edge's midpoint or the centre of the footprint inside a solid, or closer than
+// 5 cm to one (the points are the drawn sides away from the rounded min corner).
+bool OverlapsSolids(const DrawnBox& d, const Solids& solids) {
+  bool overlap = false;
+  for (double fx : {0.0, 0.5, 1.0}) {
+    for (double fy : {0.0, 0.5, 1.0}) {
+      const Vec2 q(d.box.min.x() + fx * d.side_x_m, d.box.min.y() + fy * d.side_y_m);
+      overlap = overlap || solids.InsideSolid(q) || solids.Clearance(q) < 0.05;
+    }
+  }
+  return overlap;
+}
+
+// Why a candidate is left out (kNone: it is a valid scenario).
+enum class Exclusion { kNone, kOverlap, kViewpoint, kNothing };
+
+// Judges the candidate box `d` in front of viewpoint k of the scene's plan; `area` gets the
+// occluded area of a candidate that gets as far as computing it [m^2].
+Exclusion Judge(const OcclusionBenchOptions& o, const EvalOptions& eo, const CandidateScene& c,
+                int k, const DrawnBox& d, double* area) {
+  if (OverlapsSolids(d, *c.solids)) return Exclusion::kOverlap;
+  const Plan window = WindowPlan(c.plan, k, o.window);
+  for (const Viewpoint& w : window.viewpoints) {
+    if (DistanceToBox(w.p, d.box) < o.viewpoint_clearance_m) return Exclusion::kViewpoint;
+  }
+  Scene truth = c.scene;
+  truth.obstacles = {d.box};
+  *area = OccludedArea(ViewsOf(truth, window, eo));
+  return *area < o.min_occluded_area_m2 ? Exclusion::kNothing : Exclusion::kNone;
+}
+
+void CountExclusion(Exclusion why, OcclusionBenchReport* report) {
+  ++report->excluded;
+  if (why == Exclusion::kOverlap) ++report->excluded_overlap;
+  if (why == Exclusion::kViewpoint) ++report->excluded_viewpoint;
+  if (why == Exclusion::kNothing) ++report->excluded_nothing;
+}
+
+// Draws candidates (a scene serves four before the next is drawn) until o.scenarios are valid,
+// counting the attempts and exclusions in `report`.
+void DrawScenarios(const OcclusionBenchOptions& o, const EvalOptions& eo,
+                   OcclusionBenchReport* report) {
+  std::mt19937_64 rng(o.seed);
+  CandidateScene c;
+  while (static_cast<int>(report->scenarios.size()) < o.scenarios) {
+    if (report->attempts >= o.max_attempts) {
+      throw std::runtime_error("bench occlusion: only " + std::to_string(report->scenarios.size()) +
+                               " valid scenarios in " + std::to_string(o.max_attempts) + " draws");
+    }
+    if (report->attempts % 4 == 0) DrawScene(o, rng, &c);
+    ++report->attempts;
+    if (c.plan.viewpoints.empty()) continue;
+    const int k = Index(rng, static_cast<int>(c.plan.viewpoints.size()));
+    const Viewpoint& vp = c.plan.viewpoints[static_cast<size_t>(k)];
+    const std::optional<DrawnBox> d = DrawBox(o, *c.caster, vp, rng);
+    if (!d) continue;
+    double area = 0.0;
+    const Exclusion why = Judge(o, eo, c, k, *d, &area);
+    if (why != Exclusion::kNone) {
+      CountExclusion(why, report);
+      continue;
+    }
+    OcclusionScenario s;
+    s.index = static_cast<int>(report->scenarios.size());
+    s.config = c.config;
+    s.scene_seed = c.seed;
+    s.viewpoint = vp.id;
+    s.box = d->box;
+    s.occluded_area_m2 = area;
+    report->scenarios.push_back(s);
+  }
 }
 
 }  // namespace
@@ -140,110 +291,19 @@ OcclusionSetup BuildOcclusionSetup(const OcclusionBenchOptions& o, const Occlusi
   return setup;
 }
 
-OcclusionBenchReport RunOcclusionBench(const OcclusionBenchOptions& o,
-                                       const OcclusionProgress& progress) {
-  if (o.scenarios < 1 || o.window < 0 || o.threads < 1 || o.configs.empty() ||
-      !(o.box_side_min_m > 0 && o.box_side_min_m <= o.box_side_max_m) ||
-      !(o.box_height_min_m > 0 && o.box_height_min_m <= o.box_height_max_m) ||
-      !(o.wall_gap_min_m >= 0 && o.wall_gap_min_m <= o.wall_gap_max_m)) {
-    throw std::invalid_argument(
-        "bench occlusion: scenarios >= 1, window >= 0, threads >= 1, configs non-empty and "
-        "ordered positive size ranges are required");
-  }
-  const auto start = std::chrono::steady_clock::now();
-  OcclusionBenchReport report;
-  EvalOptions eo;
-  eo.camera = o.plan.common.camera;
-  eo.cell_size_m = o.plan.common.cell_size_m;
-  std::mt19937_64 rng(o.seed);
-  // A scene serves a few candidates before the next is drawn.
-  int config = 0;
-  uint64_t scene_seed = 0;
-  Scene scene;
-  Plan plan;
-  std::unique_ptr<Solids> solids;
-  std::unique_ptr<RayCaster> caster;
-  while (static_cast<int>(report.scenarios.size()) < o.scenarios) {
-    if (report.attempts >= o.max_attempts) {
-      throw std::runtime_error("bench occlusion: only " + std::to_string(report.scenarios.size()) +
-                               " valid scenarios in " + std::to_string(o.max_attempts) + " draws");
-    }
-    if (report.attempts % 4 == 0) {
-      config = o.configs[static_cast<size_t>(Index(rng, static_cast<int>(o.configs.size())))];
-      scene_seed = rng() % 1000000 + 1;
-      scene = MakeScene(config, scene_seed);
-      plan = PlanScene(scene, "asip", o.plan);
-      solids = std::make_unique<Solids>(scene);
-      caster = std::make_unique<RayCaster>(BuildOcclusion(scene, WorldKind::kReference));
-    }
-    ++report.attempts;
-    if (plan.viewpoints.empty()) continue;
-    const int k = Index(rng, static_cast<int>(plan.viewpoints.size()));
-    const Viewpoint& vp = plan.viewpoints[static_cast<size_t>(k)];
-    const Vec3 fwd(std::cos(vp.yaw), std::sin(vp.yaw), 0.0);
-    const Vec3 side(-fwd.y(), fwd.x(), 0.0);
-    const RayHit hit = caster->Cast(vp.p, fwd, 20.0);
-    const double sx = Uniform(rng, o.box_side_min_m, o.box_side_max_m);
-    const double sy = Uniform(rng, o.box_side_min_m, o.box_side_max_m);
-    const double h = Uniform(rng, o.box_height_min_m, o.box_height_max_m);
-    const double gap = Uniform(rng, o.wall_gap_min_m, o.wall_gap_max_m);
-    const double lateral = Uniform(rng, -o.lateral_max_m, o.lateral_max_m);
-    if (!hit.hit()) continue;
-    // Half extent of the box along the viewing direction.
-    const double half_along = 0.5 * (std::abs(fwd.x()) * sx + std::abs(fwd.y()) * sy);
-    const Vec3 c = vp.p + fwd * (hit.range - gap - half_along) + side * lateral;
-    Box box{Vec3(c.x() - sx / 2, c.y() - sy / 2, 0.0), Vec3(c.x() + sx / 2, c.y() + sy / 2, h)};
-    for (Vec3* v : {&box.min, &box.max}) {  // whole mm, like the generator's files
-      *v = (*v * 1000.0).array().round() / 1000.0;
-    }
-    // Overlap: a corner or the centre inside a solid, or closer than 5 cm to one.
-    bool overlap = false;
-    for (double fx : {0.0, 0.5, 1.0}) {
-      for (double fy : {0.0, 0.5, 1.0}) {
-        const Vec2 q(box.min.x() + fx * sx, box.min.y() + fy * sy);
-        overlap = overlap || solids->InsideSolid(q) || solids->Clearance(q) < 0.05;
-      }
-    }
-    if (overlap) {
-      ++report.excluded;
-      ++report.excluded_overlap;
-      continue;
-    }
-    const Plan window = WindowPlan(plan, k, o.window);
-    bool on_viewpoint = false;
-    for (const Viewpoint& w : window.viewpoints) {
-      on_viewpoint = on_viewpoint || DistanceToBox(w.p, box) < o.viewpoint_clearance_m;
-    }
-    if (on_viewpoint) {
-      ++report.excluded;
-      ++report.excluded_viewpoint;
-      continue;
-    }
-    Scene truth = scene;
-    truth.obstacles = {box};
-    const double area = OccludedArea(ViewsOf(truth, window, eo));
-    if (area < o.min_occluded_area_m2) {
-      ++report.excluded;
-      ++report.excluded_nothing;
-      continue;
-    }
-    OcclusionScenario s;
-    s.index = static_cast<int>(report.scenarios.size());
-    s.config = config;
-    s.scene_seed = scene_seed;
-    s.viewpoint = vp.id;
-    s.box = box;
-    s.occluded_area_m2 = area;
-    report.scenarios.push_back(s);
-  }
+namespace {
 
-  const int total = static_cast<int>(report.scenarios.size());
+// Flies every scenario in every mode on o.threads threads; a scenario whose flights throw is
+// marked crashed with the error.
+void FlyScenarios(const OcclusionBenchOptions& o, const EvalOptions& eo,
+                  const OcclusionProgress& progress, OcclusionBenchReport* report) {
+  const int total = static_cast<int>(report->scenarios.size());
   std::atomic<int> next{0};
   std::mutex done_mutex;
   int done = 0;
   auto worker = [&] {
     for (int i = next++; i < total; i = next++) {
-      OcclusionScenario& s = report.scenarios[static_cast<size_t>(i)];
+      OcclusionScenario& s = report->scenarios[static_cast<size_t>(i)];
       try {
         const OcclusionSetup setup = BuildOcclusionSetup(o, s);
         const WindowViews views = ViewsOf(setup.truth, setup.window, eo);
@@ -262,6 +322,20 @@ OcclusionBenchReport RunOcclusionBench(const OcclusionBenchOptions& o,
   for (int t = 1; t < std::min(o.threads, total); ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+OcclusionBenchReport RunOcclusionBench(const OcclusionBenchOptions& o,
+                                       const OcclusionProgress& progress) {
+  CheckOptions(o);
+  const auto start = std::chrono::steady_clock::now();
+  OcclusionBenchReport report;
+  EvalOptions eo;
+  eo.camera = o.plan.common.camera;
+  eo.cell_size_m = o.plan.common.cell_size_m;
+  DrawScenarios(o, eo, &report);
+  FlyScenarios(o, eo, progress, &report);
   report.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

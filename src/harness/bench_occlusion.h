@@ -35,6 +35,10 @@ struct OcclusionBenchOptions {
 /// The three settings every scenario is flown with.
 std::vector<ViewAdaptation> OcclusionModes();
 
+/// The simulator options a scenario is flown with in `mode` (one of OcclusionModes()): `sim`
+/// with its view adaptation set to `mode`, whatever the options ask for.
+SimOptions OcclusionSimOptions(const SimOptions& sim, ViewAdaptation mode);
+
 struct OcclusionFlight {
   double occluded_region_coverage = 0.0;  ///< seen area / occluded area
   double coverage = 0.0;                  ///< true-world coverage of the whole target [-]

@@ -69,77 +69,88 @@ void PrintOcclusionBenchTable(const OcclusionBenchReport& r, std::ostream& out) 
   out << fmt::format("wall time {:.0f} s\n", r.wall_time_s);
 }
 
+namespace {
+
+nlohmann::ordered_json SettingsJson(const OcclusionBenchOptions& o) {
+  return {{"scenarios", o.scenarios},
+          {"seed", o.seed},
+          {"configs", o.configs},
+          {"window", o.window},
+          {"box_side_m", {o.box_side_min_m, o.box_side_max_m}},
+          {"box_height_m", {o.box_height_min_m, o.box_height_max_m}},
+          {"wall_gap_m", {o.wall_gap_min_m, o.wall_gap_max_m}},
+          {"lateral_max_m", o.lateral_max_m},
+          {"viewpoint_clearance_m", o.viewpoint_clearance_m},
+          {"min_occluded_area_m2", o.min_occluded_area_m2},
+          {"sim", SimOptionsToJson(o.sim)}};
+}
+
+// The figures of mode m (OcclusionModes() order) over the scenarios that did not crash.
+nlohmann::ordered_json ModeJson(const OcclusionBenchReport& r, size_t m) {
+  nlohmann::ordered_json k;
+  auto put = [&](auto f) {
+    const auto [mean, sd] = Stat(r, m, f);
+    return nlohmann::ordered_json{{"mean", mean}, {"std", sd}};
+  };
+  const auto occ = Stat(r, m, [](const OcclusionFlight& f) { return f.occluded_region_coverage; });
+  k["mean"] = occ.first;
+  k["std"] = occ.second;
+  k["mode"] = ToString(OcclusionModes()[m]);
+  k["any_yaw_bound"] = put([](const OcclusionFlight& f) { return f.any_yaw_bound; });
+  k["window_coverage"] = put([](const OcclusionFlight& f) { return f.window_coverage; });
+  k["coverage"] = put([](const OcclusionFlight& f) { return f.coverage; });
+  k["length_m"] = put([](const OcclusionFlight& f) { return f.length_m; });
+  k["duration_s"] = put([](const OcclusionFlight& f) { return f.duration_s; });
+  k["decision_ms"] = put([](const OcclusionFlight& f) { return f.mean_decision_ms; });
+  int collisions = 0;
+  for (const OcclusionScenario& s : r.scenarios) {
+    if (!s.crashed && s.flights.size() > m) collisions += s.flights[m].collisions;
+  }
+  k["collisions"] = collisions;
+  return k;
+}
+
+nlohmann::ordered_json ScenarioJson(const OcclusionScenario& s) {
+  nlohmann::ordered_json row;
+  row["index"] = s.index;
+  row["config"] = s.config;
+  row["scene_seed"] = s.scene_seed;
+  row["viewpoint"] = s.viewpoint;
+  row["box"] = {{"min", {s.box.min.x(), s.box.min.y(), s.box.min.z()}},
+                {"max", {s.box.max.x(), s.box.max.y(), s.box.max.z()}}};
+  row["occluded_area_m2"] = s.occluded_area_m2;
+  if (s.crashed) row["error"] = s.error;
+  for (size_t m = 0; m < s.flights.size(); ++m) {
+    const OcclusionFlight& f = s.flights[m];
+    row[ModeKey(m)] = {{"occluded_region_coverage", f.occluded_region_coverage},
+                       {"any_yaw_bound", f.any_yaw_bound},
+                       {"window_coverage", f.window_coverage},
+                       {"coverage", f.coverage},
+                       {"length_m", f.length_m},
+                       {"duration_s", f.duration_s},
+                       {"min_clearance_m", f.min_clearance_m},
+                       {"collisions", f.collisions},
+                       {"unreachable", f.unreachable},
+                       {"position_shifts", f.position_shifts}};
+  }
+  return row;
+}
+
+}  // namespace
+
 nlohmann::ordered_json OcclusionBenchToJson(const OcclusionBenchReport& r,
                                             const OcclusionBenchOptions& o) {
   nlohmann::ordered_json j;
   j["machine"] = MachineInfo();
-  j["settings"] = {{"scenarios", o.scenarios},
-                   {"seed", o.seed},
-                   {"configs", o.configs},
-                   {"window", o.window},
-                   {"box_side_m", {o.box_side_min_m, o.box_side_max_m}},
-                   {"box_height_m", {o.box_height_min_m, o.box_height_max_m}},
-                   {"wall_gap_m", {o.wall_gap_min_m, o.wall_gap_max_m}},
-                   {"lateral_max_m", o.lateral_max_m},
-                   {"viewpoint_clearance_m", o.viewpoint_clearance_m},
-                   {"min_occluded_area_m2", o.min_occluded_area_m2},
-                   {"sim", SimOptionsToJson(o.sim)}};
+  j["settings"] = SettingsJson(o);
   j["scenarios"] = r.scenarios.size();
   j["excluded"] = r.excluded;
   j["excluded_by_reason"] = {{"overlaps_target", r.excluded_overlap},
                              {"occludes_nothing", r.excluded_nothing},
                              {"on_viewpoint", r.excluded_viewpoint}};
-  const auto modes = OcclusionModes();
-  for (size_t m = 0; m < modes.size(); ++m) {
-    nlohmann::ordered_json k;
-    auto put = [&](auto f) {
-      const auto [mean, sd] = Stat(r, m, f);
-      return nlohmann::ordered_json{{"mean", mean}, {"std", sd}};
-    };
-    const auto occ =
-        Stat(r, m, [](const OcclusionFlight& f) { return f.occluded_region_coverage; });
-    k["mean"] = occ.first;
-    k["std"] = occ.second;
-    k["mode"] = ToString(modes[m]);
-    k["any_yaw_bound"] = put([](const OcclusionFlight& f) { return f.any_yaw_bound; });
-    k["window_coverage"] = put([](const OcclusionFlight& f) { return f.window_coverage; });
-    k["coverage"] = put([](const OcclusionFlight& f) { return f.coverage; });
-    k["length_m"] = put([](const OcclusionFlight& f) { return f.length_m; });
-    k["duration_s"] = put([](const OcclusionFlight& f) { return f.duration_s; });
-    k["decision_ms"] = put([](const OcclusionFlight& f) { return f.mean_decision_ms; });
-    int collisions = 0;
-    for (const OcclusionScenario& s : r.scenarios) {
-      if (!s.crashed && s.flights.size() > m) collisions += s.flights[m].collisions;
-    }
-    k["collisions"] = collisions;
-    j[ModeKey(m)] = k;
-  }
+  for (size_t m = 0; m < OcclusionModes().size(); ++m) j[ModeKey(m)] = ModeJson(r, m);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const OcclusionScenario& s : r.scenarios) {
-    nlohmann::ordered_json row;
-    row["index"] = s.index;
-    row["config"] = s.config;
-    row["scene_seed"] = s.scene_seed;
-    row["viewpoint"] = s.viewpoint;
-    row["box"] = {{"min", {s.box.min.x(), s.box.min.y(), s.box.min.z()}},
-                  {"max", {s.box.max.x(), s.box.max.y(), s.box.max.z()}}};
-    row["occluded_area_m2"] = s.occluded_area_m2;
-    if (s.crashed) row["error"] = s.error;
-    for (size_t m = 0; m < s.flights.size(); ++m) {
-      const OcclusionFlight& f = s.flights[m];
-      row[ModeKey(m)] = {{"occluded_region_coverage", f.occluded_region_coverage},
-                         {"any_yaw_bound", f.any_yaw_bound},
-                         {"window_coverage", f.window_coverage},
-                         {"coverage", f.coverage},
-                         {"length_m", f.length_m},
-                         {"duration_s", f.duration_s},
-                         {"min_clearance_m", f.min_clearance_m},
-                         {"collisions", f.collisions},
-                         {"unreachable", f.unreachable},
-                         {"position_shifts", f.position_shifts}};
-    }
-    rows.push_back(row);
-  }
+  for (const OcclusionScenario& s : r.scenarios) rows.push_back(ScenarioJson(s));
   j["per_scenario"] = rows;
   j["wall_time_s"] = r.wall_time_s;
   return j;

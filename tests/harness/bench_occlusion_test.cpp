@@ -1,9 +1,13 @@
 // The occlusion benchmark: drawn scenarios are valid (the box clear of every solid and of the
-// window's viewpoints, a non-trivial occluded region), reproducible, and flown in every mode.
+// window's viewpoints, a non-trivial occluded region), reproducible, and flown in every mode;
+// its figures fly the benchmark's nominal and adaptive flights again.
 #include "harness/bench_occlusion.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "harness/occlusion_figures.h"
+#include "testing/files.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -57,6 +61,35 @@ TEST(OcclusionBench, RejectsBadOptions) {
   o = {};
   o.box_side_min_m = 3.0;  // above the max
   EXPECT_THROW(RunOcclusionBench(o), std::invalid_argument);
+}
+
+TEST(OcclusionBench, FiguresShowTheNominalAndAdaptiveFlights) {
+  OcclusionBenchOptions o;
+  o.scenarios = 1;
+  o.window = 1;
+  o.seed = 3;
+  o.configs = {1};
+  const OcclusionBenchReport r = RunOcclusionBench(o);
+  ASSERT_EQ(r.scenarios.size(), 1u);
+  const OcclusionScenario& s = r.scenarios[0];
+  ASSERT_FALSE(s.crashed) << s.error;
+  const test::TempDir dir("asip_occlusion_figures");
+  const std::string out = dir.File("figures");  // made by the call
+  const std::vector<std::string> written = WriteOcclusionFigures(o, s, out);
+  EXPECT_EQ(written, (std::vector<std::string>{
+                         out + "/occlusion_nominal.svg", out + "/occlusion_nominal.png",
+                         out + "/occlusion_adaptive.svg", out + "/occlusion_adaptive.png"}));
+  // The same flights as the benchmark's nominal (mode 0) and adaptive yaw (mode 1) ones.
+  for (size_t mode : {0u, 1u}) {
+    const std::string name = mode == 0 ? "nominal" : "adaptive";
+    const std::string svg = test::Slurp(out + "/occlusion_" + name + ".svg");
+    EXPECT_NE(
+        svg.find(fmt::format("occlusion scenario 0: {} view angle, occluded region {:.0f} % seen",
+                             name, 100 * s.flights[mode].occluded_region_coverage)),
+        std::string::npos)
+        << name;
+    EXPECT_EQ(test::Slurp(out + "/occlusion_" + name + ".png").substr(0, 4), "\x89PNG") << name;
+  }
 }
 
 }  // namespace
