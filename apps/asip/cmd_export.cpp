@@ -47,7 +47,7 @@ void AddExport(CLI::App& app) {
     RequireNonNegative("--hold", a->qgc.hold_s);
     RequirePositive("--acceptance-radius", a->qgc.acceptance_radius_m);
     std::optional<GeoOrigin> origin;
-    if (!a->origin.empty()) origin = ParseGeoOrigin(a->origin);
+    if (!a->origin.empty()) origin = ParseGeoOrigin(a->origin, "--origin");
     if (a->format == "qgc" && !origin) {
       throw InputError("--origin: required for --format qgc (LAT,LON,ALT of the local origin)");
     }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "formats/scene_json.h"
 #include "world/generator.h"
 
@@ -23,7 +24,8 @@ void AddGenerate(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", *out, "Output scene file (asip-scene/1)")->required();
   cmd->callback([opts, out] {
-    const Scene scene = GenerateScene(*opts);
+    const Scene scene =
+        NameFlags({"config", "scale", "obstacles"}, [&] { return GenerateScene(*opts); });
     SaveScene(scene, *out);
     std::cout << "wrote " << *out << ": config " << opts->config << ", seed " << opts->seed << ", "
               << scene.walls.size() << " components, " << scene.obstacles.size() << " obstacles\n";

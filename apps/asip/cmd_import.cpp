@@ -93,7 +93,7 @@ void AddImport(CLI::App& app) {
     }
     o.dxf.layers = SplitList(a->layers);
     ImportReport report;
-    const Scene scene = ImportScene(a->file, o, &report);
+    const Scene scene = NameFlags({"units"}, [&] { return ImportScene(a->file, o, &report); });
     if (report.kind == ImportKind::kRosMap) {
       const RosMapImportReport& r = report.ros_map;
       std::cout << fmt::format(
@@ -105,8 +105,8 @@ void AddImport(CLI::App& app) {
       std::cout << fmt::format(
           "{}: units {} m ({}), {} entities, {} footprints, {} open walls; dropped: {} "
           "outside the boundary, {} crossing themselves, {} not drawable; {} ignored\n",
-          a->file, r.unit_m, r.unit_source, r.entities, r.footprints, r.open_walls, r.outside,
-          r.self_crossing, r.skipped, r.ignored);
+          a->file, r.unit_m, o.dxf.units.empty() ? r.unit_source : "--units " + o.dxf.units,
+          r.entities, r.footprints, r.open_walls, r.outside, r.self_crossing, r.skipped, r.ignored);
     }
     SaveScene(scene, a->out);
     std::cout << "wrote " << a->out << "\n";

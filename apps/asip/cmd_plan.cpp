@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "config/plan_options_json.h"
+#include "flag_checks.h"
 #include "formats/plan_json.h"
 #include "formats/scene_json.h"
 #include "global/planner.h"
@@ -32,7 +33,9 @@ void AddPlan(CLI::App& app) {
                 "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
-    Plan plan = PlanScene(scene, a->method, LoadPlanOptions(a->config));
+    const GlobalPlanOptions options = LoadPlanOptions(a->config);
+    CheckFlag("--method", [&] { RequirePlannerMethod(a->method); });
+    Plan plan = PlanScene(scene, a->method, options);
     const double plan_time_s = plan.metrics["plan_time_s"].get<double>();
     if (a->no_timing) OmitTimings(&plan);
     SavePlan(plan, a->out);

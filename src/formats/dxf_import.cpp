@@ -320,7 +320,7 @@ double UnitToMetres(const std::string& unit) {
   if (u == "in") return 0.0254;
   if (u == "ft") return 0.3048;
   if (u == "yd") return 0.9144;
-  throw InputError(fmt::format("--units: '{}' is not one of m, mm, cm, in, ft", unit));
+  throw InputError(fmt::format("units: '{}' is not one of m, mm, cm, in, ft", unit));
 }
 
 Scene ImportDxf(const std::string& path, const DxfImportOptions& options, DxfImportReport* report) {
@@ -330,14 +330,15 @@ Scene ImportDxf(const std::string& path, const DxfImportOptions& options, DxfImp
   double unit = 1.0;
   if (!options.units.empty()) {
     unit = UnitToMetres(options.units);
-    rep.unit_source = "--units " + options.units;
+    rep.unit_source = "units " + options.units;
   } else {
     Reader header(options, 1.0);
     DL_Dxf().in(path, &header);
     unit = InsUnitsToMetres(std::max(0, header.insunits_));
     if (unit == 0.0) {
       throw InputError(
-          fmt::format("{}: $INSUNITS {} is not supported; give --units", path, header.insunits_));
+          fmt::format("{}: $INSUNITS {} is not supported; give the units (m, mm, cm, in or ft)",
+                      path, header.insunits_));
     }
     rep.unit_source = header.insunits_ > 0 ? fmt::format("$INSUNITS {}", header.insunits_)
                                            : std::string("default (metres)");

@@ -25,7 +25,7 @@ struct DxfImportOptions {
 /// What the import read and made of it.
 struct DxfImportReport {
   double unit_m = 1.0;      ///< metres per drawing unit used
-  std::string unit_source;  ///< "--units", "$INSUNITS" or "default (metres)"
+  std::string unit_source;  ///< "units U" (the option), "$INSUNITS N" or "default (metres)"
   int entities = 0;         ///< drawable entities read (on the chosen layers)
   int skipped = 0;          ///< entities not drawable (bad radius, too few points, ...)
   int ignored = 0;          ///< entities of other types, in blocks, or on other layers

@@ -29,7 +29,7 @@ double YawToHeadingDeg(double yaw) {
   return h + 0.0;
 }
 
-GeoOrigin ParseGeoOrigin(const std::string& text, const std::string& flag) {
+GeoOrigin ParseGeoOrigin(const std::string& text, const std::string& name) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -42,17 +42,17 @@ GeoOrigin ParseGeoOrigin(const std::string& text, const std::string& flag) {
       used = std::string::npos;
     }
     if (used != item.size() || !std::isfinite(x)) {
-      throw InputError(fmt::format("{}: '{}' is not a number", flag, item));
+      throw InputError(fmt::format("{}: '{}' is not a number", name, item));
     }
     v.push_back(x);
   }
   if (v.size() != 3) {
-    throw InputError(fmt::format("{}: expected LAT,LON,ALT, got '{}'", flag, text));
+    throw InputError(fmt::format("{}: expected LAT,LON,ALT, got '{}'", name, text));
   }
   if (std::abs(v[0]) > 90)
-    throw InputError(fmt::format("{}: latitude {} is outside [-90, 90]", flag, v[0]));
+    throw InputError(fmt::format("{}: latitude {} is outside [-90, 90]", name, v[0]));
   if (std::abs(v[1]) > 180)
-    throw InputError(fmt::format("{}: longitude {} is outside [-180, 180]", flag, v[1]));
+    throw InputError(fmt::format("{}: longitude {} is outside [-180, 180]", name, v[1]));
   return {v[0], v[1], v[2]};
 }
 

@@ -28,7 +28,7 @@ std::string RunToCsv(const Run& run, const std::optional<GeoOrigin>& origin = st
 /// toward +y = north): 90 - yaw_deg, wrapped.
 double YawToHeadingDeg(double yaw);
 
-/// Parses "LAT,LON,ALT" (degrees, degrees, metres); throws InputError naming `flag`.
-GeoOrigin ParseGeoOrigin(const std::string& text, const std::string& flag = "--origin");
+/// Parses "LAT,LON,ALT" (degrees, degrees, metres); throws InputError "NAME: what is wrong".
+GeoOrigin ParseGeoOrigin(const std::string& text, const std::string& name = "origin");
 
 }  // namespace asip

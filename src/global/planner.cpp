@@ -3,11 +3,20 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace asip {
 
 std::vector<std::string> PlannerMethods() { return {"asip", "flat", "fc-style", "hcpp-style"}; }
+
+void RequirePlannerMethod(const std::string& method) {
+  const std::vector<std::string> methods = PlannerMethods();
+  if (std::find(methods.begin(), methods.end(), method) != methods.end()) return;
+  std::string names;
+  for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+  throw std::invalid_argument(fmt::format("unknown method '{}' (one of: {})", method, names));
+}
 
 Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options) {
   const double t0 = SteadySeconds();
@@ -28,10 +37,8 @@ Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOp
     const PlanningContext ctx(reference, options.common);
     return PlanHcppStyle(ctx, options.hcpp, t0);
   }
-  std::string names;
-  for (const auto& m : PlannerMethods()) names += (names.empty() ? "" : ", ") + m;
-  throw std::invalid_argument(
-      fmt::format("--method: unknown method '{}' (one of: {})", method, names));
+  RequirePlannerMethod(method);
+  return {};  // not reached: RequirePlannerMethod throws for every other name
 }
 
 }  // namespace asip

@@ -21,6 +21,10 @@ struct GlobalPlanOptions {
 /// The method names PlanScene accepts.
 std::vector<std::string> PlannerMethods();
 
+/// Throws std::invalid_argument "unknown method 'rrt' (one of: asip, flat, fc-style,
+/// hcpp-style)" unless `method` is one of PlannerMethods().
+void RequirePlannerMethod(const std::string& method);
+
 /// Plans a scene with the named method. The scene's obstacles are ignored by design (the
 /// reference map only). Throws std::invalid_argument for an unknown method.
 Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options);

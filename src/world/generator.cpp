@@ -142,7 +142,7 @@ std::vector<ComponentKind> ConfigKinds(int config) {
     case 5:
       return {K::kLine, K::kL, K::kT, K::kCross, K::kArc, K::kCircle};
   }
-  throw std::invalid_argument(fmt::format("--config: {} is not one of 1..5", config));
+  throw std::invalid_argument(fmt::format("config: {} is not one of 1..5", config));
 }
 
 int ComponentCount(int config, double scale) {
@@ -154,10 +154,10 @@ int ComponentCount(int config, double scale) {
 void CheckGeneratorOptions(const GeneratorOptions& opts) {
   ConfigKinds(opts.config);
   if (!(opts.scale > 0 && opts.scale <= 64)) {
-    throw std::invalid_argument(OutOfRange("--scale", opts.scale, "(0, 64]"));
+    throw std::invalid_argument(OutOfRange("scale", opts.scale, "(0, 64]"));
   }
   if (opts.obstacles < 0 || opts.obstacles > 1000) {
-    throw std::invalid_argument(fmt::format("--obstacles: {} is not in 0..1000", opts.obstacles));
+    throw std::invalid_argument(fmt::format("obstacles: {} is not in 0..1000", opts.obstacles));
   }
   auto positive = [](const char* name, double v) {
     if (!(v > 0 && std::isfinite(v))) {
@@ -208,7 +208,7 @@ Scene GenerateScene(const GeneratorOptions& opts) {
   if (scene.walls.empty()) {
     throw std::runtime_error(fmt::format(
         "generate: {} components of config {} do not fit a {} m room with {} m passages "
-        "after {} placements; use a larger --scale or smaller components",
+        "after {} placements; use a larger scale or smaller components",
         ComponentCount(opts.config, opts.scale), opts.config, s, opts.min_passage_m,
         opts.max_restarts));
   }

@@ -51,7 +51,7 @@ std::vector<ComponentKind> ConfigKinds(int config);
 /// at least 1.
 int ComponentCount(int config, double scale);
 
-/// Throws std::invalid_argument naming the first bad option (e.g. "--config: 7 is not one of
+/// Throws std::invalid_argument naming the first bad option (e.g. "config: 7 is not one of
 /// 1..5").
 void CheckGeneratorOptions(const GeneratorOptions& opts);
 

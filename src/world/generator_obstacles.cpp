@@ -119,8 +119,8 @@ void PlaceObstacles(Scene& scene, int count, const ObstacleOptions& opts, Rng& r
     }
     if (!done) {
       throw std::runtime_error(fmt::format(
-          "--obstacles: placed only {} of {} boxes; no room for more at {} m from walls and "
-          "other boxes after {} tries (use fewer boxes or a larger --scale)",
+          "obstacles: placed only {} of {} boxes; no room for more at {} m from walls and "
+          "other boxes after {} tries (use fewer boxes or a larger scale)",
           i, count, gap, opts.max_tries_per_box));
     }
   }

@@ -307,7 +307,7 @@ std::vector<BadInput> Catalogue() {
   dxf("DxfNoEntities", Dxf(""),
       "no drawable entities (LINE, LWPOLYLINE, POLYLINE, ARC, CIRCLE) in model space");
   dxf("DxfUnsupportedUnits", Dxf(room, "  9\n$INSUNITS\n 70\n3\n"),
-      "$INSUNITS 3 is not supported; give --units");
+      "$INSUNITS 3 is not supported; give the units (m, mm, cm, in or ft)");
   dxf("DxfNotDxf", "just some text\n",
       "line 1: group code 'just some text' is not an integer (not an ASCII DXF file?)");
   c.push_back({"DxfIsADirectory",

@@ -130,7 +130,7 @@ TEST_F(Dxf, LayersUnitsAndJoinTolerance) {
   s = ImportDxf(path, cm);
   EXPECT_NEAR(Area(s.boundary), 8000.0, 1.0);
   cm.units = "furlong";
-  EXPECT_NE(ErrorOf(path, cm).find("--units: 'furlong' is not one of m, mm, cm, in, ft"),
+  EXPECT_NE(ErrorOf(path, cm).find("units: 'furlong' is not one of m, mm, cm, in, ft"),
             std::string::npos);
 }
 

@@ -70,7 +70,7 @@ TEST(AsipPlanner, ClusteringLowersYawChangeAgainstFlat) {
 TEST(AsipPlanner, UnknownMethodIsRefused) {
   const std::string magic =
       test::ErrorText<std::invalid_argument>([] { PlanConfig(1, 1, "magic"); });
-  EXPECT_EQ(magic.rfind("--method: unknown method 'magic' (one of: asip", 0), 0u);
+  EXPECT_EQ(magic.rfind("unknown method 'magic' (one of: asip", 0), 0u);
 }
 
 }  // namespace

@@ -266,21 +266,21 @@ TEST(Generator, RandomScenesHavePassagesConnectivityAndClearObstacles) {
 TEST(Generator, BadOptionsNameTheOption) {
   GeneratorOptions opts;
   opts.config = 7;
-  EXPECT_EQ(InvalidMessage(opts), "--config: 7 is not one of 1..5");
+  EXPECT_EQ(InvalidMessage(opts), "config: 7 is not one of 1..5");
   opts.config = 0;
-  EXPECT_EQ(InvalidMessage(opts), "--config: 0 is not one of 1..5");
+  EXPECT_EQ(InvalidMessage(opts), "config: 0 is not one of 1..5");
   opts = {};
   opts.scale = 0.0;
-  EXPECT_EQ(InvalidMessage(opts), "--scale: 0 is not in (0, 64]");
+  EXPECT_EQ(InvalidMessage(opts), "scale: 0 is not in (0, 64]");
   opts.scale = 64.5;
-  EXPECT_EQ(InvalidMessage(opts), "--scale: 64.5 is not in (0, 64]");
+  EXPECT_EQ(InvalidMessage(opts), "scale: 64.5 is not in (0, 64]");
   opts.scale = -1.0;
-  EXPECT_EQ(InvalidMessage(opts), "--scale: -1 is not in (0, 64]");
+  EXPECT_EQ(InvalidMessage(opts), "scale: -1 is not in (0, 64]");
   opts = {};
   opts.obstacles = -1;
-  EXPECT_EQ(InvalidMessage(opts), "--obstacles: -1 is not in 0..1000");
+  EXPECT_EQ(InvalidMessage(opts), "obstacles: -1 is not in 0..1000");
   opts.obstacles = 1001;
-  EXPECT_EQ(InvalidMessage(opts), "--obstacles: 1001 is not in 0..1000");
+  EXPECT_EQ(InvalidMessage(opts), "obstacles: 1001 is not in 0..1000");
   opts = {};
   opts.side_m = -3.0;
   EXPECT_EQ(InvalidMessage(opts), "side_m: -3 must be positive");
@@ -300,7 +300,7 @@ TEST(Generator, ImpossibleScenesFailWithAClearMessage) {
   opts.obstacles = 1000;
   opts.obstacle.max_tries_per_box = 200;
   const std::string cluttered = test::ErrorText<std::runtime_error>([&] { GenerateScene(opts); });
-  EXPECT_EQ(cluttered.rfind("--obstacles: placed only ", 0), 0u) << cluttered;
+  EXPECT_EQ(cluttered.rfind("obstacles: placed only ", 0), 0u) << cluttered;
 }
 
 }  // namespace
