@@ -37,4 +37,16 @@ std::vector<int> ParseConfigList(const std::string& text, const std::string& fla
   return out;
 }
 
+std::string FormatConfigList(const std::vector<int>& configs) {
+  std::string out;
+  for (size_t i = 0; i < configs.size();) {
+    size_t j = i;  // configs[i..j] count up by one
+    while (j + 1 < configs.size() && configs[j + 1] == configs[j] + 1) ++j;
+    if (!out.empty()) out += ",";
+    out += j > i ? fmt::format("{}-{}", configs[i], configs[j]) : fmt::format("{}", configs[i]);
+    i = j + 1;
+  }
+  return out;
+}
+
 }  // namespace asip::cli

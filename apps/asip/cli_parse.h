@@ -10,4 +10,8 @@ namespace asip::cli {
 /// @throws std::invalid_argument naming `flag` for anything else.
 std::vector<int> ParseConfigList(const std::string& text, const std::string& flag = "--configs");
 
+/// The inverse of ParseConfigList: {1, 2, 3, 4, 5} -> "1-5", {2, 4} -> "2,4" (for the
+/// defaults shown in --help, taken from the library's options).
+std::string FormatConfigList(const std::vector<int>& configs);
+
 }  // namespace asip::cli

@@ -31,27 +31,25 @@ void AddBenchGlobal(CLI::App& bench) {
   auto* cmd = bench.add_subcommand(
       "global", "Every planning method on the same generated scenes (the paper's Table I)");
   struct Args {
-    std::string configs = "1-5", methods, json, config;
-    int instances = 10;
-    uint64_t seed = 1;
+    std::string configs, methods, json, config;
+    GlobalBenchOptions o;
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
+  a->configs = FormatConfigList(a->o.configs);
   cmd->add_option("--configs", a->configs, "Configurations, e.g. 1-5 or 2,4")
       ->capture_default_str();
-  cmd->add_option("--instances", a->instances, "Scenes per configuration")
+  cmd->add_option("--instances", a->o.instances, "Scenes per configuration")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", a->seed, "Instance i uses seed + i")->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Instance i uses seed + i")->capture_default_str();
   cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all)");
   cmd->add_option("--config", a->config, "JSON planning options for every method");
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
-    GlobalBenchOptions o;
+    GlobalBenchOptions o = a->o;
     o.configs = ParseConfigList(a->configs);
-    o.instances = a->instances;
-    o.seed = a->seed;
     o.methods = SplitCommas(a->methods);
     for (const std::string& m : o.methods) {
       const auto all = PlannerMethods();

@@ -21,12 +21,13 @@ namespace asip::cli {
 namespace {
 
 struct MissionArgs {
-  std::string configs = "1-5", json, config, sim_config;
+  std::string configs, json, config, sim_config;
   MissionBenchOptions o;
   bool quiet = false;
 };
 
 void AddCommonOptions(CLI::App* cmd, MissionArgs* a) {
+  a->configs = FormatConfigList(a->o.configs);
   cmd->add_option("--configs", a->configs, "Configurations, e.g. 1-5 or 2,4")
       ->capture_default_str();
   cmd->add_option("--seed", a->o.seed, "Seed of the scenes (and of the soak's draws)")
@@ -69,11 +70,12 @@ void AddBenchOcclusion(CLI::App& bench) {
   auto* cmd = bench.add_subcommand(
       "occlusion", "Occluded-region coverage: nominal vs adaptive view angle (and position)");
   struct Args {
-    std::string configs = "1-5", json, config, sim_config, figure;
+    std::string configs, json, config, sim_config, figure;
     OcclusionBenchOptions o;
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
+  a->configs = FormatConfigList(a->o.configs);
   cmd->add_option("--scenarios", a->o.scenarios, "Valid scenarios to fly")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
