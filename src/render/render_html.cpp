@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "render/figure.h"
 #include "render/figure_layout.h"
+#include "render/markup.h"
 #include "render/viewer_assets.h"
 #include "render/viewer_mesh.h"
 #include "world/solids.h"
@@ -55,29 +56,6 @@ Json Colours() {
           {"viewpoint", kViewpoint},
           {"trajectory", kTrajectory},
           {"planned_flown", kPlannedFlown}};
-}
-
-std::string HtmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // Scene layers of the viewer data: wall height, bounds, boundary, solids, obstacles (none
@@ -213,7 +191,7 @@ std::string RenderHtmlViewer(const Scene& scene, const PlanOrRun* input, const E
   o.title = title;
   // The template's placeholders, filled in one pass (no inserted text is searched again).
   const std::pair<std::string, std::string> fills[] = {
-      {"@ASIP_TITLE@", HtmlEscape(title)},
+      {"@ASIP_TITLE@", EscapeMarkup(title)},
       {"@ASIP_MODULES@", JsonForScript(modules)},
       {"@ASIP_DATA@", JsonForScript(ViewerData(scene, input, eval, o))},
       {"@ASIP_SCRIPT@", std::string(viewer_assets::ViewerScript())},

@@ -3,31 +3,10 @@
 
 #include <fmt/format.h>
 
+#include "render/markup.h"
+
 namespace asip {
 namespace {
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 std::string Points(const Polyline2& pts) {
   std::string s;
@@ -89,7 +68,7 @@ class SvgCanvas : public FigureCanvas {
           fmt::format(" transform=\"rotate({:g} {:.1f} {:.1f})\"", st.rotate_deg, at.x(), at.y());
     }
     s_ += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\"{}>{}</text>\n", at.x(), at.y(), attr,
-                      Escape(text));
+                      EscapeMarkup(text));
   }
   void End() override { s_ += "</svg>\n"; }
   std::string str() const { return s_; }
