@@ -43,6 +43,8 @@ CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   sensing_internal::ReadJsonNumber(j, "range_min_m", 0.0, 1e4, &c.range_min_m);
   sensing_internal::ReadJsonNumber(j, "range_max_m", 1e-3, 1e4, &c.range_max_m);
   sensing_internal::ReadJsonNumber(j, "max_incidence_deg", 0.0, 90.0, &c.max_incidence_deg);
+  sensing_internal::ReadJsonInt(j, "image_width_px", 1, 100000, &c.image_width_px);
+  sensing_internal::ReadJsonInt(j, "image_height_px", 1, 100000, &c.image_height_px);
   if (c.range_min_m >= c.range_max_m) {
     throw std::runtime_error(
         fmt::format("range_min_m: {} is not below range_max_m = {}", c.range_min_m, c.range_max_m));
@@ -55,7 +57,9 @@ nlohmann::json CameraToJson(const CameraModel& c) {
           {"vfov_deg", c.vfov_deg},
           {"range_min_m", c.range_min_m},
           {"range_max_m", c.range_max_m},
-          {"max_incidence_deg", c.max_incidence_deg}};
+          {"max_incidence_deg", c.max_incidence_deg},
+          {"image_width_px", c.image_width_px},
+          {"image_height_px", c.image_height_px}};
 }
 
 CameraFrustum::CameraFrustum(const CameraModel& c)

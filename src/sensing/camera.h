@@ -14,6 +14,8 @@ struct CameraModel {
   double range_min_m = 0.3;         ///< nearest useful depth, m
   double range_max_m = 4.0;         ///< farthest useful depth, m
   double max_incidence_deg = 75.0;  ///< largest angle between viewing ray and surface normal
+  int image_width_px = 1280;        ///< image width, pixels (ground sampling distance, frames)
+  int image_height_px = 720;        ///< image height, pixels
 };
 
 /// Reads the fields present in j (others keep their defaults); throws std::runtime_error

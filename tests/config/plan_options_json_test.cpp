@@ -112,7 +112,8 @@ TEST(PlanOptionsJson, UnknownKeysAreRefusedWithASuggestion) {
   EXPECT_EQ(ErrorOf(R"({"fc-style": {"tour": {"sed": 3}}})"),
             "p.json: fc-style.tour.sed: unknown key (did you mean 'seed'?)");
   EXPECT_EQ(ErrorOf(R"({"camera": {"hfov": 90}})"),
-            "p.json: camera.hfov: unknown key (expected one of: hfov_deg, max_incidence_deg, "
+            "p.json: camera.hfov: unknown key (expected one of: hfov_deg, image_height_px, "
+            "image_width_px, max_incidence_deg, "
             "range_max_m, range_min_m, vfov_deg)");
   EXPECT_EQ(ErrorOf(R"({"asip": {"segmentation": {"neighbour_factor": 0.5}}})"),
             "p.json: asip.segmentation.neighbour_factor: 0.5 is outside [1, 10]");
