@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "world/flight_time.h"
+
 namespace asip {
 
 PlanningContext::PlanningContext(const Scene& scene, const CommonPlanOptions& options)
@@ -100,6 +102,7 @@ Plan AssemblePlan(const PlanningContext& ctx, PlanDraft draft, double t0_s) {
   plan.metrics["coverage"] = total > 0 ? ctx.surface().FlaggedArea(seen) / total : 0.0;
   plan.metrics["length_m"] = PathLength(plan.path);
   plan.metrics["mean_abs_dyaw_rad"] = dyaw;
+  plan.metrics["flight_time_s"] = EstimateFlightTime(plan, ctx.options().uav).total_s;
   plan.metrics["n_viewpoints"] = static_cast<int>(plan.viewpoints.size());
   plan.metrics["plan_time_s"] = 0.0;  // set last, below
   nlohmann::ordered_json unreachable = nlohmann::ordered_json::array();

@@ -19,11 +19,11 @@ void CheckInputs(const UavLimits& uav, const FlightTimeOptions& o) {
         uav.v_max_m_s, uav.a_max_m_s2, uav.yaw_rate_max_rad_s));
   }
   if (!(o.viewpoint_tolerance_m >= 0) || !(o.corner_tolerance_m >= 0) ||
-      !(o.viewpoint_match_m >= 0)) {
-    throw std::invalid_argument(
-        fmt::format("flight time: tolerances must be non-negative (viewpoint {:g}, corner {:g}, "
-                    "match {:g} m)",
-                    o.viewpoint_tolerance_m, o.corner_tolerance_m, o.viewpoint_match_m));
+      !(o.reach_tolerance_m >= 0) || !(o.viewpoint_match_m >= 0)) {
+    throw std::invalid_argument(fmt::format(
+        "flight time: tolerances must be non-negative (viewpoint {:g}, corner {:g}, "
+        "reach {:g}, match {:g} m)",
+        o.viewpoint_tolerance_m, o.corner_tolerance_m, o.reach_tolerance_m, o.viewpoint_match_m));
   }
 }
 
@@ -105,7 +105,7 @@ double CornerSpeed(double turn_rad, double len_in, double len_out, double tolera
 
 std::vector<double> PieceTimes(const std::vector<Vec3>& pts,
                                const std::vector<double>& vertex_tolerance_m,
-                               const UavLimits& uav) {
+                               const std::vector<double>& vertex_speed_cap, const UavLimits& uav) {
   const size_t n = pts.size();
   if (n < 2) return {};
   const double a = uav.a_max_m_s2;
@@ -114,7 +114,8 @@ std::vector<double> PieceTimes(const std::vector<Vec3>& pts,
   // Speed limits at the vertices: rest at both ends, the corner speed inside.
   std::vector<double> v(n, 0.0);
   for (size_t i = 1; i + 1 < n; ++i) {
-    v[i] = CornerSpeed(TurnAngle(pts, i), len[i - 1], len[i], vertex_tolerance_m[i], uav);
+    v[i] = std::min(vertex_speed_cap[i],
+                    CornerSpeed(TurnAngle(pts, i), len[i - 1], len[i], vertex_tolerance_m[i], uav));
   }
   // Forward pass (what acceleration reaches), backward pass (what braking allows).
   for (size_t i = 0; i + 1 < n; ++i)
@@ -133,13 +134,17 @@ FlightTimeEstimate EstimateFlightTime(const Plan& plan, const UavLimits& uav,
   const std::vector<Vec3> pts = FlownPath(plan);
   e.length_m = PathLength(pts);
   const std::vector<int> at = MatchViewpoints(pts, plan.viewpoints, options.viewpoint_match_m);
-  // Tolerances: the corner one inside, the viewpoint one (0 when stopping) at viewpoint stops.
+  // Tolerances: the corner one inside; at viewpoints the fly-through one, or when stopping
+  // the reach tolerance with the speed that braking to rest leaves at that distance.
   std::vector<double> tol(pts.size(), options.corner_tolerance_m);
+  std::vector<double> cap(pts.size(), uav.v_max_m_s);
   const bool stop = options.mode == FlightMode::kStopAtViewpoints;
   for (int j : at) {
-    if (j >= 0) tol[j] = stop ? 0.0 : options.viewpoint_tolerance_m;
+    if (j < 0) continue;
+    tol[j] = stop ? options.reach_tolerance_m : options.viewpoint_tolerance_m;
+    if (stop) cap[j] = std::sqrt(2 * uav.a_max_m_s2 * options.reach_tolerance_m);
   }
-  const std::vector<double> piece = PieceTimes(pts, tol, uav);
+  const std::vector<double> piece = PieceTimes(pts, tol, cap, uav);
   // Legs: from one matched viewpoint's vertex to the next; the yaw of every viewpoint in
   // between (an unmatched one too) is turned on the way.
   size_t from = 0;

@@ -33,8 +33,12 @@ struct FlightTimeOptions {
   FlightMode mode = FlightMode::kStopAtViewpoints;  ///< how the viewpoints are flown
   double viewpoint_tolerance_m = 0.1;  ///< fly-through: how far the path may round a viewpoint [m]
   double corner_tolerance_m = 0.1;     ///< rounding allowed at the other path corners [m]
-  double viewpoint_match_m = 0.05;     ///< a path vertex this close to a viewpoint is its stop [m]
-  double start_yaw_rad = 0.0;          ///< yaw at the start, before the first leg [rad]
+  /// Stop mode: a viewpoint counts as reached this close to it, as the simulator's
+  /// control.reach_tolerance_m: the braking toward rest there still has sqrt(2 a_max d) at that
+  /// distance, and the path may round the viewpoint within it; 0: at rest at every viewpoint [m].
+  double reach_tolerance_m = 0.0;
+  double viewpoint_match_m = 0.05;  ///< a path vertex this close to a viewpoint is its stop [m]
+  double start_yaw_rad = 0.0;       ///< yaw at the start, before the first leg [rad]
 };
 
 /// The estimate and its parts (total_s = moving_s + yaw_wait_s).
@@ -60,10 +64,11 @@ FlightTimeEstimate EstimateFlightTime(const Plan& plan, const UavLimits& uav,
                                       const FlightTimeOptions& options = {});
 
 /// The speed profile alone: the time of each piece of `path` (size - 1 of them) flown from
-/// rest to rest, each inner vertex i rounded within vertex_tolerance_m[i] (sizes equal; 0
-/// means at rest there) [s].
+/// rest to rest, each inner vertex i rounded within vertex_tolerance_m[i] (0 means at rest
+/// there) and passed at most at vertex_speed_cap[i] (sizes equal to the path's) [s].
 std::vector<double> PieceTimes(const std::vector<Vec3>& path,
-                               const std::vector<double>& vertex_tolerance_m, const UavLimits& uav);
+                               const std::vector<double>& vertex_tolerance_m,
+                               const std::vector<double>& vertex_speed_cap, const UavLimits& uav);
 
 /// Greatest speed at a corner of turning angle `turn_rad` (0 = straight on, pi = reversal)
 /// between pieces of lengths `len_in` and `len_out`, rounded within `tolerance_m` [m/s].

@@ -76,6 +76,20 @@ TEST(FlightTime, RightAngleCornerIsRoundedWithinTheTolerance) {
   EXPECT_DOUBLE_EQ(CornerSpeed(kPi / 2, 1, 1, 0.0, uav), 0.0);
 }
 
+TEST(FlightTime, ReachToleranceLeavesTheBrakingSpeedAtAViewpoint) {
+  const UavLimits uav;
+  // A viewpoint half-way along 10 m: at rest there, two 5 m pieces of 6 s; reached 0.3 m
+  // before it, braking still has sqrt(2 a 0.3) there, and the straight path needs no rounding.
+  const std::vector<Vec3> path = {Vec3(0, 0, 1), Vec3(5, 0, 1), Vec3(10, 0, 1)};
+  const Plan plan = PathPlan(path, {Vp(0, path[1], 0.0), Vp(1, path[2], 0.0)});
+  EXPECT_NEAR(EstimateFlightTime(plan, uav).total_s, 12.0, 1e-9);
+  FlightTimeOptions o;
+  o.reach_tolerance_m = 0.3;
+  const double w = std::sqrt(2 * 0.3);
+  const double piece = 1 + (1 - w) + (5 - (2 - w * w) / 2);
+  EXPECT_NEAR(EstimateFlightTime(plan, uav, o).total_s, 2 * piece, 1e-9);
+}
+
 TEST(FlightTime, YawTurnLongerThanTheLegIsWaitedFor) {
   const UavLimits uav;
   // 0.5 m takes 2 sqrt(0.5) = 1.414 s; turning pi / 2 at 0.8 rad/s takes 1.963 s.
@@ -126,7 +140,8 @@ TEST(FlightTime, BadLimitsAndNamesAreRefused) {
   o.corner_tolerance_m = -0.1;
   EXPECT_EQ(
       test::OneLineErrorText<std::invalid_argument>([&] { EstimateFlightTime(plan, {}, o); }),
-      "flight time: tolerances must be non-negative (viewpoint 0.1, corner -0.1, match 0.05 m)");
+      "flight time: tolerances must be non-negative (viewpoint 0.1, corner -0.1, reach 0, match "
+      "0.05 m)");
   EXPECT_EQ(ParseFlightMode("fly-through"), FlightMode::kFlyThrough);
   EXPECT_EQ(FlightModeName(ParseFlightMode("stop")), "stop");
   EXPECT_EQ(test::OneLineErrorText<std::invalid_argument>([] { ParseFlightMode("hover"); }),
