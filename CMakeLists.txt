@@ -88,11 +88,28 @@ asip_layer(render asip_eval asip_formats PkgConfig::CAIRO)
 asip_layer(harness asip_eval asip_global asip_render asip_config)
 
 option(ASIP_BUILD_APP "Build the asip program (the CLI tests need it)" ON)
+
+# The ROS 1 adapter (ros/), when Debian's roscpp and rosbag are installed.
+option(ASIP_BUILD_ROS "Build the ROS 1 adapter (ros/) when roscpp is found" ON)
+set(ASIP_ROS_FOUND FALSE)
+if(ASIP_BUILD_ROS)
+  if(ASIP_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+  endif()
+  add_subdirectory(ros)
+endif()
+
 if(ASIP_BUILD_APP)
   file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/asip/*.cpp)
   add_executable(asip ${app_srcs})
   target_compile_options(asip PRIVATE ${ASIP_WARNINGS})
   target_link_libraries(asip PRIVATE asip_harness CLI11::CLI11)
+  if(ASIP_ROS_FOUND)  # asip import-bag
+    target_link_libraries(asip PRIVATE asip_ros)
+    target_compile_definitions(asip PRIVATE ASIP_WITH_ROS=1)
+  endif()
 endif()
 
 option(ASIP_BUILD_TESTS "Build the test suite" ON)

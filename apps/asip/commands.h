@@ -13,6 +13,8 @@ void AddDemo(CLI::App& app);
 void AddPlan(CLI::App& app);
 void AddBench(CLI::App& app);
 void AddImport(CLI::App& app);
+/// `import-bag`: a recorded flight as a run (needs the ROS 1 adapter; says so without it).
+void AddImportBag(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddSimulate(CLI::App& app);
 /// `bench missions` and `bench soak`, on the `bench` subcommand that AddBench made.

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   asip::cli::AddSimulate(app);
   asip::cli::AddRender(app);
   asip::cli::AddImport(app);
+  asip::cli::AddImportBag(app);
   asip::cli::AddExport(app);
   asip::cli::AddBench(app);
   asip::cli::AddBenchMissions(*app.get_subcommand("bench"));

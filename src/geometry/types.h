@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 namespace asip {
@@ -13,7 +12,9 @@ using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Polyline2 = std::vector<Vec2>;
 
-constexpr double kPi = std::numbers::pi;
+// Written out rather than std::numbers::pi: this header is also compiled as C++17, by the ROS 1
+// adapter (ros/), whose message headers do not compile as C++20.
+constexpr double kPi = 3.14159265358979323846;
 
 inline double DegToRad(double deg) { return deg * kPi / 180.0; }
 inline double RadToDeg(double rad) { return rad * 180.0 / kPi; }
