@@ -45,6 +45,10 @@ void AddBenchGlobal(CLI::App& bench) {
   cmd->add_option("--seed", a->o.seed, "Instance i uses seed + i")->capture_default_str();
   cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all)");
   cmd->add_option("--config", a->config, "JSON planning options for every method");
+  cmd->add_option("--gsd-mm", a->o.gsd_mm,
+                  "GSD limit of the view-quality columns, mm/px (0: any GSD)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
@@ -68,7 +72,7 @@ void AddBenchGlobal(CLI::App& bench) {
                                        s.dyaw_rad, s.plan_time_s));
         });
     bar.Finish();
-    PrintGlobalBenchTable(report, std::cout);
+    PrintGlobalBenchTable(report, o.gsd_mm, std::cout);
     if (!a->json.empty()) WriteFileAtomic(a->json, GlobalBenchToJson(report, o).dump(2) + "\n");
   });
 }

@@ -19,6 +19,7 @@ void AddEvaluate(CLI::App& app) {
   struct Args {
     std::string scene, input, config;
     bool json = false;
+    double gsd_mm = 0.0;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
@@ -28,18 +29,25 @@ void AddEvaluate(CLI::App& app) {
                   "JSON file of settings (camera, cell_size_m, camera_rate_hz) used where the "
                   "plan or run does not record them");
   cmd->add_flag("--json", a->json, "Print the metrics as JSON");
+  cmd->add_option("--gsd-mm", a->gsd_mm,
+                  "Count a cell only where seen at a ground sampling distance of at most this, "
+                  "mm/px (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
     const PlanOrRun input = LoadPlanOrRun(a->input);
     EvalOptions base = LoadEvalConfig(a->config);
     std::string text;
     if (const Plan* plan = std::get_if<Plan>(&input)) {
-      const EvalOptions o = EvalOptionsFromFile(plan->settings, base, a->input);
+      EvalOptions o = EvalOptionsFromFile(plan->settings, base, a->input);
+      o.gsd_max_mm = a->gsd_mm;
       const PlanMetrics m = EvaluatePlan(scene, *plan, o);
       text = a->json ? DumpPretty(PlanMetricsToJson(m)) : FormatPlanMetrics(m);
     } else {
       const Run& run = std::get<Run>(input);
-      const EvalOptions o = EvalOptionsFromFile(run.settings, base, a->input);
+      EvalOptions o = EvalOptionsFromFile(run.settings, base, a->input);
+      o.gsd_max_mm = a->gsd_mm;
       const RunMetrics m = EvaluateRun(scene, run, o);
       text = a->json ? DumpPretty(RunMetricsToJson(m)) : FormatRunMetrics(m);
     }

@@ -23,8 +23,10 @@ void AddPlan(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
   cmd->add_option("--out", a->out, "Output plan file (asip-plan/1)")->required();
-  cmd->add_option("--method", a->method,
-                  "Planning method: asip, flat (ablation), fc-style, hcpp-style (baselines)")
+  cmd->add_option(
+         "--method", a->method,
+         "Planning method: asip, asip-paper (Algorithm 1 alone), flat (ablation), fc-style, "
+         "hcpp-style (baselines)")
       ->capture_default_str();
   cmd->add_option("--config", a->config,
                   "JSON file of options (keys as in a plan's settings: camera, cell_size_m, uav, "

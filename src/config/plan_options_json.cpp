@@ -8,6 +8,7 @@
 #include "global/asip_planner.h"
 #include "global/fc_style.h"
 #include "global/hcpp_style.h"
+#include "global/planner.h"
 #include "global/planning_context.h"
 
 namespace asip {
@@ -52,6 +53,7 @@ void ReadBaseline(const Json& a, const std::string& p, Options* s) {
 Json PlanOptionsToJson(const GlobalPlanOptions& o) {
   Json k = CommonOptionsToJson(o.common);
   k["asip"] = AsipOptionsToJson(o.asip);
+  k["asip-paper"] = AsipOptionsToJson(PaperAlgorithmOne(o.asip));
   k["flat"] = AsipOptionsToJson(o.asip);
   k["fc-style"] = FcStyleOptionsToJson(o.fc, o.common.uav);
   k["hcpp-style"] = HcppStyleOptionsToJson(o.hcpp);
@@ -87,9 +89,12 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
     const Json& travel = Section(j, "", "travel");
     Read(travel, "travel", "grid_m", 0.02, 10.0, &o.common.travel.grid_m);
     Read(travel, "travel", "merge_nodes_m", 0.0, 10.0, &o.common.travel.merge_nodes_m);
-    for (const char* method : {"asip", "flat"}) {
+    for (const char* method : {"asip", "asip-paper", "flat"}) {
       const Json& a = Section(j, "", method);
       const std::string p = method;
+      // asip-paper fixes fill_gaps, prune_redundant and yaw_weight_m_per_rad (its record shows
+      // the fixed values); its other keys are the asip section's.
+      const bool paper = p == "asip-paper";
       AsipOptions& s = o.asip;
       const Json& seg = Section(a, p, "segmentation");
       Read(seg, p + ".segmentation", "smoothness_deg", 0.1, 180.0, &s.segmentation.smoothness_deg);
@@ -109,11 +114,11 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
       const Json& cl = Section(a, p, "clusters");
       Read(cl, p + ".clusters", "tau_initial", 1, 1000, &s.clusters.tau_initial);
       Read(cl, p + ".clusters", "tau_max", 1, 1000, &s.clusters.tau_max);
-      Read(a, p, "fill_gaps", 0, 1, &s.fill_gaps);
+      if (!paper) Read(a, p, "fill_gaps", 0, 1, &s.fill_gaps);
       Read(a, p, "gap_min_gain_m2", 0.0, 1e3, &s.gap_min_gain_m2);
-      Read(a, p, "prune_redundant", 0, 1, &s.prune_redundant);
+      if (!paper) Read(a, p, "prune_redundant", 0, 1, &s.prune_redundant);
       Read(a, p, "prune_max_unique_m2", 0.0, 1e3, &s.prune_max_unique_m2);
-      Read(a, p, "yaw_weight_m_per_rad", 0.0, 1e3, &s.yaw_weight_m_per_rad);
+      if (!paper) Read(a, p, "yaw_weight_m_per_rad", 0.0, 1e3, &s.yaw_weight_m_per_rad);
       Read(a, p, "tsp_iterations", -1, 1e12, &s.tsp_iterations);
       Read(a, p, "seed", 0, 1e15, &s.seed);
     }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sensing/visibility.h"
+#include "world/flight_time.h"
 #include "world/occluders.h"
 #include "world/solids.h"
 
@@ -67,7 +68,23 @@ CoverageMap ComputeCoverage(const Scene& scene, const std::vector<CameraPose>& p
       BuildOcclusion(scene, true_world ? WorldKind::kTrue : WorldKind::kReference);
   const VisibilityEvaluator vis(m.surface, occ, options.camera);
   m.seen.assign(m.surface.cell_count(), 0);
-  for (const CameraPose& pose : poses) vis.MarkSeen(pose, &m.seen);
+  m.gsd_mm.assign(m.surface.cell_count(), std::numeric_limits<float>::infinity());
+  m.incidence_deg.assign(m.surface.cell_count(), 0.0f);
+  std::vector<uint32_t> cells;
+  for (const CameraPose& pose : poses) {
+    cells.clear();
+    vis.SeenCells(pose, &cells);
+    for (uint32_t c : cells) {
+      m.seen[c] = 1;
+      double incidence = 0.0;
+      const double g = GroundSamplingMm(options.camera, pose.p, m.surface.CellCentre(c),
+                                        m.surface.CellNormal(c), &incidence);
+      if (g < m.gsd_mm[c]) {
+        m.gsd_mm[c] = static_cast<float>(g);
+        m.incidence_deg[c] = static_cast<float>(incidence);
+      }
+    }
+  }
   m.target_area_m2 = m.surface.TotalArea();
   m.seen_area_m2 = m.surface.FlaggedArea(m.seen);
   return m;
@@ -108,7 +125,9 @@ PlanMetrics EvaluatePlan(const Scene& scene, const Plan& plan, const EvalOptions
                          CoverageMap* map) {
   PlanMetrics pm;
   CoverageMap m = ComputeCoverage(scene, PlanPoses(plan), false, options);
-  pm.coverage = m.coverage();
+  pm.coverage_any_gsd = m.coverage();
+  pm.gsd = SummariseGsd(m.surface, m.gsd_mm, m.incidence_deg, options.gsd_max_mm);
+  pm.coverage = options.gsd_max_mm > 0 ? pm.gsd.coverage_at_limit : pm.coverage_any_gsd;
   std::vector<Vec3> path = plan.path;
   if (path.empty()) {
     for (const Viewpoint& v : plan.viewpoints) path.push_back(v.p);
@@ -117,6 +136,7 @@ PlanMetrics EvaluatePlan(const Scene& scene, const Plan& plan, const EvalOptions
   std::vector<double> yaws;
   for (const Viewpoint& v : plan.viewpoints) yaws.push_back(v.yaw);
   pm.mean_abs_dyaw_rad = MeanAbsYawChange(yaws);
+  pm.flight_time_s = EstimateFlightTime(plan, options.uav).total_s;
   pm.n_viewpoints = static_cast<int>(plan.viewpoints.size());
   if (map) *map = std::move(m);
   return pm;
@@ -127,7 +147,9 @@ RunMetrics EvaluateRun(const Scene& scene, const Run& run, const EvalOptions& op
   RunMetrics rm;
   CoverageMap m = ComputeCoverage(scene, SampleTrajectory(run.trajectory, options.camera_rate_hz),
                                   true, options);
-  rm.coverage = m.coverage();
+  rm.coverage_any_gsd = m.coverage();
+  rm.gsd = SummariseGsd(m.surface, m.gsd_mm, m.incidence_deg, options.gsd_max_mm);
+  rm.coverage = options.gsd_max_mm > 0 ? rm.gsd.coverage_at_limit : rm.coverage_any_gsd;
   std::vector<Vec3> pts;
   for (const auto& s : run.trajectory) pts.push_back(s.p);
   rm.length_m = PathLength(pts);

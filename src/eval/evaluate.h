@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "eval/view_quality.h"
 #include "sensing/camera.h"
 #include "world/plan.h"
 #include "world/scene.h"
@@ -18,6 +19,9 @@ struct EvalOptions {
   double cell_size_m = 0.1;      ///< side of the square target cells, m
   double camera_rate_hz = 10.0;  ///< rate at which a run's camera poses are sampled, Hz
   UavLimits uav;                 ///< the UAV: a run sample nearer than its radius is a collision
+  /// Coverage counts a cell only where it is seen at a ground sampling distance of at most
+  /// this (eval/view_quality.h); 0: off, every seen cell counts (SPEC section 4) [mm/px].
+  double gsd_max_mm = 0.0;
 };
 
 /// Options as recorded in a plan's or run's settings (settings.camera, settings.cell_size_m,
@@ -30,7 +34,9 @@ nlohmann::ordered_json EvalOptionsToJson(const EvalOptions& o);
 /// The target cells and which of them were seen.
 struct CoverageMap {
   TargetSurface surface;
-  std::vector<uint8_t> seen;  ///< per cell
+  std::vector<uint8_t> seen;         ///< per cell
+  std::vector<float> gsd_mm;         ///< per cell, GSD of its best view; infinity: unseen
+  std::vector<float> incidence_deg;  ///< per cell, incidence of that view
   double target_area_m2 = 0.0;
   double seen_area_m2 = 0.0;
   double coverage() const { return target_area_m2 > 0 ? seen_area_m2 / target_area_m2 : 0.0; }
@@ -42,14 +48,20 @@ CoverageMap ComputeCoverage(const Scene& scene, const std::vector<CameraPose>& p
 
 struct PlanMetrics {
   double coverage = 0.0;           ///< fraction of target area seen, in the reference map
+                                   ///< (at GSD <= gsd_max_mm when that is set)
+  double coverage_any_gsd = 0.0;   ///< the same at any GSD (SPEC section 4)
+  GsdSummary gsd;                  ///< best-view GSD and incidence of the covered cells
   double length_m = 0.0;           ///< length of the plan's path (start -> viewpoints if none)
   double mean_abs_dyaw_rad = 0.0;  ///< mean |wrap(yaw[i+1] - yaw[i])| over viewpoints
+  double flight_time_s = 0.0;      ///< EstimateFlightTime in stop mode under options.uav [s]
   int n_viewpoints = 0;
 };
 
 struct RunMetrics {
-  double coverage = 0.0;  ///< true world, poses sampled at camera_rate_hz
-  double length_m = 0.0;  ///< executed trajectory
+  double coverage = 0.0;  ///< true world, poses sampled at camera_rate_hz (GSD as for a plan)
+  double coverage_any_gsd = 0.0;  ///< the same at any GSD
+  GsdSummary gsd;                 ///< best-view GSD and incidence of the covered cells
+  double length_m = 0.0;          ///< executed trajectory
   double duration_s = 0.0;
   double mean_abs_dyaw_rad = 0.0;  ///< yaw held at each visit (0 when no visits)
   int n_visits = 0;

@@ -6,18 +6,47 @@
 #include "formats/json_util.h"
 
 namespace asip {
+namespace {
+
+nlohmann::ordered_json GsdToJson(const GsdSummary& g) {
+  return {{"limit_mm", g.limit_mm},
+          {"median_mm", g.median_mm},
+          {"p95_mm", g.p95_mm},
+          {"mean_incidence_deg", g.mean_incidence_deg}};
+}
+
+std::string FormatGsd(const GsdSummary& g, double coverage_any_gsd, int width) {
+  std::string limit = "off, every seen cell counts";
+  if (g.limit_mm > 0) {
+    limit = fmt::format("{:g} mm/px (coverage at any GSD {:.2f} %)", g.limit_mm,
+                        100.0 * coverage_any_gsd);
+  }
+  return fmt::format(
+      "{:<{}}{}\n"
+      "{:<{}}median {:.2f}, 95th percentile {:.2f} mm/px (best view of each seen cell)\n"
+      "{:<{}}{:.1f} deg (covered cells, best view)\n",
+      "gsd_limit", width, limit, "gsd", width, g.median_mm, g.p95_mm, "mean_incidence", width,
+      g.mean_incidence_deg);
+}
+
+}  // namespace
 
 nlohmann::ordered_json PlanMetricsToJson(const PlanMetrics& m) {
   return {{"kind", "plan"},
           {"coverage", m.coverage},
+          {"coverage_any_gsd", m.coverage_any_gsd},
+          {"gsd", GsdToJson(m.gsd)},
           {"length_m", m.length_m},
           {"mean_abs_dyaw_rad", m.mean_abs_dyaw_rad},
+          {"flight_time_s", m.flight_time_s},
           {"n_viewpoints", m.n_viewpoints}};
 }
 
 nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m) {
   nlohmann::ordered_json j = {{"kind", "run"},
                               {"coverage", m.coverage},
+                              {"coverage_any_gsd", m.coverage_any_gsd},
+                              {"gsd", GsdToJson(m.gsd)},
                               {"length_m", m.length_m},
                               {"duration_s", m.duration_s},
                               {"mean_abs_dyaw_rad", m.mean_abs_dyaw_rad},
@@ -36,29 +65,33 @@ nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m) {
 
 std::string FormatPlanMetrics(const PlanMetrics& m) {
   return fmt::format(
-      "coverage            {:.2f} %\n"
-      "length_m            {:.2f} m\n"
-      "mean_abs_dyaw_rad   {:.3f} rad\n"
-      "n_viewpoints        {}\n",
-      100.0 * m.coverage, m.length_m, m.mean_abs_dyaw_rad, m.n_viewpoints);
+             "coverage            {:.2f} %\n"
+             "length_m            {:.2f} m\n"
+             "mean_abs_dyaw_rad   {:.3f} rad\n"
+             "flight_time_s       {:.1f} s\n"
+             "n_viewpoints        {}\n",
+             100.0 * m.coverage, m.length_m, m.mean_abs_dyaw_rad, m.flight_time_s, m.n_viewpoints) +
+         FormatGsd(m.gsd, m.coverage_any_gsd, 20);
 }
 
 std::string FormatRunMetrics(const RunMetrics& m) {
   return fmt::format(
-      "coverage                  {:.2f} %\n"
-      "length_m                  {:.2f} m\n"
-      "duration_s                {:.1f} s\n"
-      "mean_abs_dyaw_rad         {:.3f} rad ({} visits)\n"
-      "min_clearance_m           {:.3f} m\n"
-      "collisions                {}\n"
-      "unreachable_viewpoints    {}\n"
-      "occluded_region_coverage  {}\n"
-      "wall_time_s               {:.2f} s\n",
-      100.0 * m.coverage, m.length_m, m.duration_s, m.mean_abs_dyaw_rad, m.n_visits,
-      m.min_clearance_m, m.collisions, m.unreachable_viewpoints,
-      m.occluded_region_coverage < 0 ? std::string("n/a")
-                                     : fmt::format("{:.2f} %", 100.0 * m.occluded_region_coverage),
-      m.wall_time_s);
+             "coverage                  {:.2f} %\n"
+             "length_m                  {:.2f} m\n"
+             "duration_s                {:.1f} s\n"
+             "mean_abs_dyaw_rad         {:.3f} rad ({} visits)\n"
+             "min_clearance_m           {:.3f} m\n"
+             "collisions                {}\n"
+             "unreachable_viewpoints    {}\n"
+             "occluded_region_coverage  {}\n"
+             "wall_time_s               {:.2f} s\n",
+             100.0 * m.coverage, m.length_m, m.duration_s, m.mean_abs_dyaw_rad, m.n_visits,
+             m.min_clearance_m, m.collisions, m.unreachable_viewpoints,
+             m.occluded_region_coverage < 0
+                 ? std::string("n/a")
+                 : fmt::format("{:.2f} %", 100.0 * m.occluded_region_coverage),
+             m.wall_time_s) +
+         FormatGsd(m.gsd, m.coverage_any_gsd, 26);
 }
 
 EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const EvalOptions& base,

@@ -8,7 +8,18 @@
 
 namespace asip {
 
-std::vector<std::string> PlannerMethods() { return {"asip", "flat", "fc-style", "hcpp-style"}; }
+std::vector<std::string> PlannerMethods() {
+  return {"asip", "asip-paper", "flat", "fc-style", "hcpp-style"};
+}
+
+AsipOptions PaperAlgorithmOne(const AsipOptions& options) {
+  AsipOptions o = options;
+  o.clustering = true;
+  o.fill_gaps = false;
+  o.prune_redundant = false;
+  o.yaw_weight_m_per_rad = 0.0;
+  return o;
+}
 
 void RequirePlannerMethod(const std::string& method) {
   const std::vector<std::string> methods = PlannerMethods();
@@ -28,6 +39,14 @@ Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOp
     AsipOptions o = options.asip;
     o.clustering = method == "asip";
     return PlanAsip(ctx, o, t0);
+  }
+  if (method == "asip-paper") {
+    const PlanningContext ctx(reference, options.common);
+    Plan plan = PlanAsip(ctx, PaperAlgorithmOne(options.asip), t0);
+    plan.method = method;
+    plan.settings[method] = plan.settings["asip"];
+    plan.settings.erase("asip");
+    return plan;
   }
   if (method == "fc-style") {
     const PlanningContext ctx(reference, options.common);

@@ -21,9 +21,15 @@ struct GlobalPlanOptions {
 /// The method names PlanScene accepts.
 std::vector<std::string> PlannerMethods();
 
-/// Throws std::invalid_argument "unknown method 'rrt' (one of: asip, flat, fc-style,
-/// hcpp-style)" unless `method` is one of PlannerMethods().
+/// Throws std::invalid_argument "unknown method 'rrt' (one of: asip, asip-paper, flat,
+/// fc-style, hcpp-style)" unless `method` is one of PlannerMethods().
 void RequirePlannerMethod(const std::string& method);
+
+/// The `asip-paper` method's options: the paper's Algorithm 1 alone (segments, per-segment
+/// viewpoints, one TSP, Remap, MergeOutlier, LocalReorder), without what this planner adds
+/// beyond it: no gap viewpoints, no redundancy pruning, no yaw term in the TSP cost. The
+/// other settings are `options`' (the `asip` section).
+AsipOptions PaperAlgorithmOne(const AsipOptions& options);
 
 /// Plans a scene with the named method. The scene's obstacles are ignored by design (the
 /// reference map only). Throws std::invalid_argument for an unknown method.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "eval/evaluate.h"
 #include "world/generator.h"
@@ -19,6 +20,31 @@ std::pair<double, double> MeanStd(const std::vector<double>& v) {
   return {m, std::sqrt(s / static_cast<double>(v.size()))};
 }
 
+namespace {
+
+// The ratios of each row of `config` to the better (lower) baseline figure of that config.
+void SetBaselineRatios(int config, std::vector<GlobalBenchRow>* rows) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double ft = inf, dyaw = inf, len = inf;
+  for (const GlobalBenchRow& r : *rows) {
+    if (r.config != config || (r.method != "fc-style" && r.method != "hcpp-style")) continue;
+    ft = std::min(ft, r.flight_time_s_mean);
+    dyaw = std::min(dyaw, r.dyaw_rad_mean);
+    len = std::min(len, r.length_m_mean);
+  }
+  auto ratio = [](double x, double base) {
+    return std::isfinite(base) && base > 0 ? x / base : 0.0;
+  };
+  for (GlobalBenchRow& r : *rows) {
+    if (r.config != config) continue;
+    r.flight_time_ratio = ratio(r.flight_time_s_mean, ft);
+    r.dyaw_ratio = ratio(r.dyaw_rad_mean, dyaw);
+    r.length_ratio = ratio(r.length_m_mean, len);
+  }
+}
+
+}  // namespace
+
 GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgress& progress) {
   const std::vector<std::string> methods = o.methods.empty() ? PlannerMethods() : o.methods;
   GlobalBenchReport report;
@@ -26,6 +52,8 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
   EvalOptions eval;
   eval.camera = o.plan.common.camera;
   eval.cell_size_m = o.plan.common.cell_size_m;
+  eval.uav = o.plan.common.uav;
+  eval.gsd_max_mm = o.gsd_mm;
   int done = 0;
   for (int config : o.configs) {
     for (int i = 0; i < o.instances; ++i) {
@@ -35,21 +63,28 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
       const Scene scene = GenerateScene(g);
       for (const std::string& method : methods) {
         const Plan plan = PlanScene(scene, method, o.plan);
-        const PlanMetrics m = EvaluatePlan(scene, plan, eval);
+        CoverageMap map;
+        const PlanMetrics m = EvaluatePlan(scene, plan, eval, &map);
+        const double area_at_gsd = m.gsd.coverage_at_limit * map.target_area_m2;
         GlobalBenchSample s{config,
                             g.seed,
                             method,
-                            m.coverage,
+                            m.coverage_any_gsd,
                             m.length_m,
                             m.mean_abs_dyaw_rad,
                             plan.metrics.value("plan_time_s", 0.0),
-                            m.n_viewpoints};
+                            m.n_viewpoints,
+                            m.flight_time_s,
+                            m.gsd.coverage_at_limit,
+                            m.gsd.mean_incidence_deg,
+                            m.gsd.median_mm,
+                            area_at_gsd > 0 ? m.flight_time_s / area_at_gsd : 0.0};
         report.samples.push_back(s);
         if (progress) progress(++done, total, s);
       }
     }
     for (const std::string& method : methods) {
-      std::vector<double> cov, len, dyaw, t, nv;
+      std::vector<double> cov, len, dyaw, t, nv, ft, cg, inc, gm, spm;
       for (const auto& s : report.samples) {
         if (s.config != config || s.method != method) continue;
         cov.push_back(s.coverage);
@@ -57,6 +92,11 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
         dyaw.push_back(s.dyaw_rad);
         t.push_back(s.plan_time_s);
         nv.push_back(s.n_viewpoints);
+        ft.push_back(s.flight_time_s);
+        cg.push_back(s.coverage_at_gsd);
+        inc.push_back(s.mean_incidence_deg);
+        gm.push_back(s.gsd_median_mm);
+        spm.push_back(s.s_per_m2_at_gsd);
       }
       GlobalBenchRow r;
       r.config = config;
@@ -68,8 +108,14 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
       r.plan_time_s_mean = MeanStd(t).first;
       r.plan_time_s_max = t.empty() ? 0.0 : *std::max_element(t.begin(), t.end());
       r.viewpoints_mean = MeanStd(nv).first;
+      std::tie(r.flight_time_s_mean, r.flight_time_s_std) = MeanStd(ft);
+      std::tie(r.coverage_at_gsd_mean, r.coverage_at_gsd_std) = MeanStd(cg);
+      r.mean_incidence_deg_mean = MeanStd(inc).first;
+      r.gsd_median_mm_mean = MeanStd(gm).first;
+      r.s_per_m2_at_gsd_mean = MeanStd(spm).first;
       report.rows.push_back(r);
     }
+    SetBaselineRatios(config, &report.rows);
   }
   return report;
 }

@@ -17,6 +17,7 @@ struct GlobalBenchOptions {
   uint64_t seed = 1;                           ///< instance i of a config uses seed + i
   std::vector<std::string> methods;            ///< empty: every method of PlannerMethods()
   GlobalPlanOptions plan;                      ///< the same options for every method
+  double gsd_mm = 6.0;  ///< GSD limit of the view-quality columns; 0: those count any GSD [mm/px]
 };
 
 /// One plan's figures.
@@ -26,6 +27,11 @@ struct GlobalBenchSample {
   std::string method;
   double coverage = 0.0, length_m = 0.0, dyaw_rad = 0.0, plan_time_s = 0.0;
   int n_viewpoints = 0;
+  double flight_time_s = 0.0;       ///< SPEC section 4, stop mode [s]
+  double coverage_at_gsd = 0.0;     ///< coverage at GSD <= gsd_mm
+  double mean_incidence_deg = 0.0;  ///< best views of the cells covered at that GSD [deg]
+  double gsd_median_mm = 0.0;       ///< median best-view GSD of the seen cells [mm/px]
+  double s_per_m2_at_gsd = 0.0;     ///< flight time per m^2 covered at that GSD [s/m^2]
 };
 
 struct GlobalBenchRow {
@@ -35,6 +41,12 @@ struct GlobalBenchRow {
   double coverage_mean = 0, coverage_std = 0, length_m_mean = 0, length_m_std = 0;
   double dyaw_rad_mean = 0, dyaw_rad_std = 0, plan_time_s_mean = 0, plan_time_s_max = 0;
   double viewpoints_mean = 0;
+  double flight_time_s_mean = 0, flight_time_s_std = 0;
+  double coverage_at_gsd_mean = 0, coverage_at_gsd_std = 0;
+  double mean_incidence_deg_mean = 0, gsd_median_mm_mean = 0, s_per_m2_at_gsd_mean = 0;
+  /// Ratios of the means to the better baseline's in the config (the lower of fc-style and
+  /// hcpp-style for each figure); 0 when neither baseline was run.
+  double flight_time_ratio = 0, dyaw_ratio = 0, length_ratio = 0;
 };
 
 struct GlobalBenchReport {

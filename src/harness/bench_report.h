@@ -12,7 +12,8 @@ namespace asip {
 /// hostname, cores, compiler, build type.
 nlohmann::ordered_json MachineInfo();
 
-void PrintGlobalBenchTable(const GlobalBenchReport& report, std::ostream& out);
+/// The table; `gsd_mm` names the view-quality column.
+void PrintGlobalBenchTable(const GlobalBenchReport& report, double gsd_mm, std::ostream& out);
 nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
                                          const GlobalBenchOptions& options);
 

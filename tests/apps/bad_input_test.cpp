@@ -324,7 +324,7 @@ std::vector<BadInput> Catalogue() {
        "The following argument was not expected: --frobnicate (see asip --help)",
        {{"s.json", kRoom}});
   flag("FlagUnknownMethod", plan_room + " --method rrt",
-       "--method: unknown method 'rrt' (one of: asip, flat, fc-style, hcpp-style)",
+       "--method: unknown method 'rrt' (one of: asip, asip-paper, flat, fc-style, hcpp-style)",
        {{"s.json", kRoom}});
   flag("FlagMissingOut", "plan {in}/s.json", "--out is required (see asip --help)",
        {{"s.json", kRoom}});

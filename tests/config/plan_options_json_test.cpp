@@ -39,7 +39,7 @@ TEST(PlanOptionsJson, DefaultsAndAPlansSettingsLoadBackUnchanged) {
             PlanOptionsToJson(defaults));
   // A plan records the common sections and its own method's: they load as they are.
   const Scene room = test::RectRoom(6, 4);
-  for (const std::string method : {"asip", "flat", "fc-style", "hcpp-style"}) {
+  for (const std::string method : {"asip", "asip-paper", "flat", "fc-style", "hcpp-style"}) {
     const Plan plan = PlanScene(room, method, defaults);
     ASSERT_TRUE(plan.settings.contains(method)) << plan.settings.dump();
     EXPECT_EQ(PlanOptionsToJson(PlanOptionsFromJson(plan.settings, "p.json")),
@@ -71,6 +71,12 @@ TEST(PlanOptionsJson, EveryRecordedKeyIsRead) {
   int checked = 0;
   ForEachLeaf(base, Json::json_pointer(), [&](const Json::json_pointer& at) {
     if (at.back() == "clustering") return;  // set by the method name, not by a config
+    // asip-paper records the settings it fixes (Algorithm 1 alone); a config cannot set them.
+    if (at.to_string().starts_with("/asip-paper/") &&
+        (at.back() == "fill_gaps" || at.back() == "prune_redundant" ||
+         at.back() == "yaw_weight_m_per_rad")) {
+      return;
+    }
     const Json& v = base.at(at);
     ASSERT_TRUE(v.is_boolean() || v.is_number() || v.is_array()) << at.to_string();
     // Two changes of a number (the second where the first leaves the key's range).

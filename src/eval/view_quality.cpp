@@ -1,0 +1,53 @@
+// View quality (see view_quality.h).
+#include "eval/view_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace asip {
+
+double GroundSamplingMm(const CameraModel& camera, const Vec3& p, const Vec3& q, const Vec2& n,
+                        double* incidence_deg) {
+  const Vec3 ray = q - p;
+  const double d = ray.norm();
+  const double cos_inc =
+      d > 0 ? std::clamp(-(ray.x() * n.x() + ray.y() * n.y()) / d, 0.0, 1.0) : 1.0;
+  if (incidence_deg) *incidence_deg = RadToDeg(std::acos(cos_inc));
+  const double pixel_m =
+      2 * d * std::tan(DegToRad(camera.hfov_deg) / 2) / static_cast<double>(camera.image_width_px);
+  return cos_inc > 0 ? 1000.0 * pixel_m / cos_inc : std::numeric_limits<double>::infinity();
+}
+
+GsdSummary SummariseGsd(const TargetSurface& surface, const std::vector<float>& gsd_mm,
+                        const std::vector<float>& incidence_deg, double limit_mm) {
+  GsdSummary s;
+  s.limit_mm = std::max(0.0, limit_mm);
+  std::vector<float> seen;
+  double area = 0.0, incidence = 0.0;
+  int covered = 0;
+  for (size_t i = 0; i < gsd_mm.size(); ++i) {
+    if (!std::isfinite(gsd_mm[i])) continue;
+    seen.push_back(gsd_mm[i]);
+    if (s.limit_mm > 0 && gsd_mm[i] > s.limit_mm) continue;
+    area += surface.CellArea(i);
+    incidence += incidence_deg[i];
+    ++covered;
+  }
+  const double total = surface.TotalArea();
+  s.coverage_at_limit = total > 0 ? area / total : 0.0;
+  if (covered > 0) s.mean_incidence_deg = incidence / covered;
+  if (!seen.empty()) {
+    std::sort(seen.begin(), seen.end());
+    // Nearest rank: the smallest value with at least q of the cells at or below it.
+    auto rank = [&](double q) {
+      const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(seen.size())));
+      return static_cast<double>(seen[std::clamp<size_t>(k, 1, seen.size()) - 1]);
+    };
+    s.median_mm = rank(0.5);
+    s.p95_mm = rank(0.95);
+  }
+  return s;
+}
+
+}  // namespace asip
