@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "eval/evaluate.h"
@@ -17,8 +18,8 @@ void AddEvaluate(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "evaluate", "Recompute coverage, length and |dyaw| of a plan or run (SPEC section 4)");
   struct Args {
-    std::string scene, input, config;
-    bool json = false;
+    std::string scene, input, config, camera;
+    bool json = false, strict = false;
     double gsd_mm = 0.0;
   };
   auto a = std::make_shared<Args>();
@@ -29,6 +30,12 @@ void AddEvaluate(CLI::App& app) {
                   "JSON file of settings (camera, cell_size_m, camera_rate_hz) used where the "
                   "plan or run does not record them");
   cmd->add_flag("--json", a->json, "Print the metrics as JSON");
+  cmd->add_option("--camera", a->camera,
+                  "JSON file of camera keys (hfov_deg, range_max_m, ...): score with this camera "
+                  "instead of the one the file records");
+  cmd->add_flag("--strict", a->strict,
+                "Exit 1 when the file has any violation (path start, viewpoint order, "
+                "collisions, teleports, infeasible acceleration)");
   cmd->add_option("--gsd-mm", a->gsd_mm,
                   "Count a cell only where seen at a ground sampling distance of at most this, "
                   "mm/px (0: off)")
@@ -38,20 +45,31 @@ void AddEvaluate(CLI::App& app) {
     const Scene scene = LoadScene(a->scene);
     const PlanOrRun input = LoadPlanOrRun(a->input);
     EvalOptions base = LoadEvalConfig(a->config);
+    std::optional<CameraModel> camera;
+    if (!a->camera.empty()) camera = LoadCameraFile(a->camera);
     std::string text;
+    size_t violations = 0;
     if (const Plan* plan = std::get_if<Plan>(&input)) {
       EvalOptions o = EvalOptionsFromFile(plan->settings, base, a->input);
       o.gsd_max_mm = a->gsd_mm;
+      if (camera) o.camera = *camera;
       const PlanMetrics m = EvaluatePlan(scene, *plan, o);
+      violations = m.violations.size();
       text = a->json ? DumpPretty(PlanMetricsToJson(m)) : FormatPlanMetrics(m);
     } else {
       const Run& run = std::get<Run>(input);
       EvalOptions o = EvalOptionsFromFile(run.settings, base, a->input);
       o.gsd_max_mm = a->gsd_mm;
+      if (camera) o.camera = *camera;
       const RunMetrics m = EvaluateRun(scene, run, o);
+      violations = m.violations.size();
       text = a->json ? DumpPretty(RunMetricsToJson(m)) : FormatRunMetrics(m);
     }
-    std::cout << text;
+    std::cout << text << std::flush;
+    if (a->strict && violations > 0) {
+      throw CheckFailed(fmt::format("{}: {} violation{} (--strict)", a->input, violations,
+                                    violations == 1 ? "" : "s"));
+    }
   });
 }
 

@@ -3,8 +3,15 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 
 namespace asip::cli {
+
+/// A check the user asked for failed (`evaluate --strict`): the program prints the message
+/// and exits 1, where bad input exits 2.
+struct CheckFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 void AddGenerate(CLI::App& app);
 void AddEvaluate(CLI::App& app);

@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "asip: " << asip::Printable(e.what(), 4096) << " (see asip --help)\n";
     return 2;
+  } catch (const asip::cli::CheckFailed& e) {
+    std::cerr << "asip: " << asip::Printable(e.what(), 4096) << "\n";
+    return 1;
   } catch (const std::exception& e) {
     // One line even when a file name or a flag value holds a line break.
     std::cerr << "asip: " << asip::Printable(e.what(), 4096) << "\n";

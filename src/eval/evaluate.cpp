@@ -137,6 +137,8 @@ PlanMetrics EvaluatePlan(const Scene& scene, const Plan& plan, const EvalOptions
   for (const Viewpoint& v : plan.viewpoints) yaws.push_back(v.yaw);
   pm.mean_abs_dyaw_rad = MeanAbsYawChange(yaws);
   pm.flight_time_s = EstimateFlightTime(plan, options.uav).total_s;
+  pm.camera = options.camera;
+  pm.violations = CheckPlan(scene, plan, options.uav);
   pm.n_viewpoints = static_cast<int>(plan.viewpoints.size());
   if (map) *map = std::move(m);
   return pm;
@@ -158,6 +160,8 @@ RunMetrics EvaluateRun(const Scene& scene, const Run& run, const EvalOptions& op
   for (const Visit& v : run.visits) yaws.push_back(v.yaw);
   rm.mean_abs_dyaw_rad = MeanAbsYawChange(yaws);
   rm.n_visits = static_cast<int>(run.visits.size());
+  rm.camera = options.camera;
+  rm.violations = CheckRun(scene, run, options.uav);
 
   // Clearance to the true world: walls are full-height prisms, obstacles are boxes.
   const Solids solids(scene);

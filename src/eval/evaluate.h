@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "eval/conformity.h"
 #include "eval/view_quality.h"
 #include "sensing/camera.h"
 #include "world/plan.h"
@@ -47,21 +48,25 @@ CoverageMap ComputeCoverage(const Scene& scene, const std::vector<CameraPose>& p
                             bool true_world, const EvalOptions& options);
 
 struct PlanMetrics {
-  double coverage = 0.0;           ///< fraction of target area seen, in the reference map
-                                   ///< (at GSD <= gsd_max_mm when that is set)
-  double coverage_any_gsd = 0.0;   ///< the same at any GSD (SPEC section 4)
-  GsdSummary gsd;                  ///< best-view GSD and incidence of the covered cells
-  double length_m = 0.0;           ///< length of the plan's path (start -> viewpoints if none)
-  double mean_abs_dyaw_rad = 0.0;  ///< mean |wrap(yaw[i+1] - yaw[i])| over viewpoints
-  double flight_time_s = 0.0;      ///< EstimateFlightTime in stop mode under options.uav [s]
+  double coverage = 0.0;              ///< fraction of target area seen, in the reference map
+                                      ///< (at GSD <= gsd_max_mm when that is set)
+  double coverage_any_gsd = 0.0;      ///< the same at any GSD (SPEC section 4)
+  GsdSummary gsd;                     ///< best-view GSD and incidence of the covered cells
+  CameraModel camera;                 ///< the camera the coverage was computed with
+  std::vector<Violation> violations;  ///< CheckPlan: start, viewpoint order, collisions
+  double length_m = 0.0;              ///< length of the plan's path (start -> viewpoints if none)
+  double mean_abs_dyaw_rad = 0.0;     ///< mean |wrap(yaw[i+1] - yaw[i])| over viewpoints
+  double flight_time_s = 0.0;         ///< EstimateFlightTime in stop mode under options.uav [s]
   int n_viewpoints = 0;
 };
 
 struct RunMetrics {
   double coverage = 0.0;  ///< true world, poses sampled at camera_rate_hz (GSD as for a plan)
-  double coverage_any_gsd = 0.0;  ///< the same at any GSD
-  GsdSummary gsd;                 ///< best-view GSD and incidence of the covered cells
-  double length_m = 0.0;          ///< executed trajectory
+  double coverage_any_gsd = 0.0;      ///< the same at any GSD
+  GsdSummary gsd;                     ///< best-view GSD and incidence of the covered cells
+  CameraModel camera;                 ///< the camera the coverage was computed with
+  std::vector<Violation> violations;  ///< CheckRun: segment collisions, teleports, acceleration
+  double length_m = 0.0;              ///< executed trajectory
   double duration_s = 0.0;
   double mean_abs_dyaw_rad = 0.0;  ///< yaw held at each visit (0 when no visits)
   int n_visits = 0;

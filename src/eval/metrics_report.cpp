@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "formats/json_util.h"
+#include "sensing/camera.h"
 
 namespace asip {
 namespace {
@@ -29,6 +30,34 @@ std::string FormatGsd(const GsdSummary& g, double coverage_any_gsd, int width) {
       g.mean_incidence_deg);
 }
 
+nlohmann::ordered_json ViolationsToJson(const std::vector<Violation>& v, size_t listed) {
+  nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
+  nlohmann::ordered_json first = nlohmann::ordered_json::array();
+  for (const Violation& x : v) {
+    by_kind[x.kind] = by_kind.value(x.kind, 0) + 1;
+    if (first.size() < listed) first.push_back({{"kind", x.kind}, {"detail", x.detail}});
+  }
+  return {{"count", v.size()}, {"by_kind", by_kind}, {"first", first}};
+}
+
+std::string FormatViolations(const std::vector<Violation>& v, size_t listed, int width) {
+  std::string s = fmt::format("{:<{}}{}\n", "violations", width, v.size());
+  for (size_t i = 0; i < v.size() && i < listed; ++i) {
+    s += fmt::format("  {}: {}\n", v[i].kind, v[i].detail);
+  }
+  if (v.size() > listed) s += fmt::format("  ... and {} more\n", v.size() - listed);
+  return s;
+}
+
+std::string FormatCamera(const CameraModel& c, int width) {
+  return fmt::format(
+      "{:<{}}HFOV {:g} x VFOV {:g} deg, range {:g} to {:g} m, incidence <= {:g} deg, {} x {} px\n",
+      "camera", width, c.hfov_deg, c.vfov_deg, c.range_min_m, c.range_max_m, c.max_incidence_deg,
+      c.image_width_px, c.image_height_px);
+}
+
+constexpr size_t kListed = 5;  // violations listed in full
+
 }  // namespace
 
 nlohmann::ordered_json PlanMetricsToJson(const PlanMetrics& m) {
@@ -39,7 +68,9 @@ nlohmann::ordered_json PlanMetricsToJson(const PlanMetrics& m) {
           {"length_m", m.length_m},
           {"mean_abs_dyaw_rad", m.mean_abs_dyaw_rad},
           {"flight_time_s", m.flight_time_s},
-          {"n_viewpoints", m.n_viewpoints}};
+          {"n_viewpoints", m.n_viewpoints},
+          {"camera", CameraToJson(m.camera)},
+          {"violations", ViolationsToJson(m.violations, kListed)}};
 }
 
 nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m) {
@@ -54,7 +85,9 @@ nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m) {
                               {"min_clearance_m", m.min_clearance_m},
                               {"collisions", m.collisions},
                               {"unreachable_viewpoints", m.unreachable_viewpoints},
-                              {"wall_time_s", m.wall_time_s}};
+                              {"wall_time_s", m.wall_time_s},
+                              {"camera", CameraToJson(m.camera)},
+                              {"violations", ViolationsToJson(m.violations, kListed)}};
   if (m.occluded_region_coverage >= 0) {
     j["occluded_region_coverage"] = m.occluded_region_coverage;
   } else {
@@ -71,7 +104,8 @@ std::string FormatPlanMetrics(const PlanMetrics& m) {
              "flight_time_s       {:.1f} s\n"
              "n_viewpoints        {}\n",
              100.0 * m.coverage, m.length_m, m.mean_abs_dyaw_rad, m.flight_time_s, m.n_viewpoints) +
-         FormatGsd(m.gsd, m.coverage_any_gsd, 20);
+         FormatGsd(m.gsd, m.coverage_any_gsd, 20) + FormatCamera(m.camera, 20) +
+         FormatViolations(m.violations, kListed, 20);
 }
 
 std::string FormatRunMetrics(const RunMetrics& m) {
@@ -91,7 +125,8 @@ std::string FormatRunMetrics(const RunMetrics& m) {
                  ? std::string("n/a")
                  : fmt::format("{:.2f} %", 100.0 * m.occluded_region_coverage),
              m.wall_time_s) +
-         FormatGsd(m.gsd, m.coverage_any_gsd, 26);
+         FormatGsd(m.gsd, m.coverage_any_gsd, 26) + FormatCamera(m.camera, 26) +
+         FormatViolations(m.violations, kListed, 26);
 }
 
 EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const EvalOptions& base,
@@ -100,6 +135,16 @@ EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const Ev
     return EvalOptionsFromSettings(settings, base);
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+}
+
+CameraModel LoadCameraFile(const std::string& path) {
+  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", path));
+  try {
+    return CameraFromJson(nlohmann::json(j));
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));
   }
 }
 

@@ -15,6 +15,9 @@ std::string FormatRunMetrics(const RunMetrics& m);
 /// Evaluation options from a JSON config file (same keys as a plan's settings); the
 /// defaults when path is empty. Throws InputError naming the file and field.
 EvalOptions LoadEvalConfig(const std::string& path);
+/// A camera from a JSON file holding an object of the camera keys (section 11.2; absent
+/// keys take the defaults). Throws InputError "FILE: hfov_deg: 179 is outside [0.001, 170]".
+CameraModel LoadCameraFile(const std::string& path);
 /// EvalOptionsFromSettings with errors prefixed by the file name.
 EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const EvalOptions& base,
                                 const std::string& file);

@@ -38,11 +38,19 @@ void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* 
 CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   if (!j.is_object()) throw std::runtime_error("not an object");
   CameraModel c = base;
-  sensing_internal::ReadJsonNumber(j, "hfov_deg", 1e-3, 179.0, &c.hfov_deg);
-  sensing_internal::ReadJsonNumber(j, "vfov_deg", 1e-3, 179.0, &c.vfov_deg);
-  sensing_internal::ReadJsonNumber(j, "range_min_m", 0.0, 1e4, &c.range_min_m);
-  sensing_internal::ReadJsonNumber(j, "range_max_m", 1e-3, 1e4, &c.range_max_m);
+  // Physically meaningful cameras only: a field of view up to 170 degrees (a pinhole image
+  // wider than that is mostly edge), a useful depth up to 50 m (indoor inspection), and an
+  // incidence limit below 90 degrees (a ray along the face sees nothing of it).
+  sensing_internal::ReadJsonNumber(j, "hfov_deg", 1e-3, 170.0, &c.hfov_deg);
+  sensing_internal::ReadJsonNumber(j, "vfov_deg", 1e-3, 170.0, &c.vfov_deg);
+  sensing_internal::ReadJsonNumber(j, "range_min_m", 0.0, 50.0, &c.range_min_m);
+  sensing_internal::ReadJsonNumber(j, "range_max_m", 1e-3, 50.0, &c.range_max_m);
   sensing_internal::ReadJsonNumber(j, "max_incidence_deg", 0.0, 90.0, &c.max_incidence_deg);
+  if (c.max_incidence_deg >= 90.0) {
+    throw std::runtime_error(
+        fmt::format("max_incidence_deg: {} is not below 90 (a ray along the face sees nothing)",
+                    c.max_incidence_deg));
+  }
   sensing_internal::ReadJsonInt(j, "image_width_px", 1, 100000, &c.image_width_px);
   sensing_internal::ReadJsonInt(j, "image_height_px", 1, 100000, &c.image_height_px);
   if (c.range_min_m >= c.range_max_m) {

@@ -151,7 +151,51 @@ TEST_F(Cli, BadPlansGiveOneLineAndStatusTwo) {
   Write("p3.json", R"({"format": "asip-plan/1", "settings": {"camera": {"hfov_deg": 500}},
     "viewpoints": []})");
   ExpectError(Run("evaluate " + P("room.json") + " " + P("p3.json")),
-              "p3.json: settings.camera.hfov_deg: 500 is outside [0.001, 179]");
+              "p3.json: settings.camera.hfov_deg: 500 is outside [0.001, 170]");
+}
+
+TEST_F(Cli, EvaluateStrictRefusesAFakedPathAndTheCameraIsTheUsersChoice) {
+  Write("room.json", kRoom);
+  // A one-point path that never reaches the second viewpoint: listed, and --strict exits 1.
+  Write("fake.json", R"({"format": "asip-plan/1", "path": [[2, 2, 1]],
+    "viewpoints": [{"p": [2, 2, 1], "yaw": 0.0}, {"p": [3, 3, 1], "yaw": 0.0}]})");
+  Result r = Run("evaluate " + P("room.json") + " " + P("fake.json"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("viewpoint_not_passed: viewpoints[1] (id 1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("camera              HFOV 87 x VFOV 58 deg"), std::string::npos) << r.out;
+  r = Run("evaluate " + P("room.json") + " " + P("fake.json") + " --strict");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("fake.json: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" (--strict)"), std::string::npos) << r.err;
+  // Physically meaningless cameras are refused, from a --camera file as from settings.
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"hfov_deg": 179})", "hfov_deg: 179 is outside [0.001, 170]"},
+      {R"({"range_max_m": 10000})", "range_max_m: 10000 is outside [0.001, 50]"},
+      {R"({"max_incidence_deg": 90})",
+       "max_incidence_deg: 90 is not below 90 (a ray along the face sees nothing)"},
+      {R"({"range_min_m": -1})", "range_min_m: -1 is outside [0, 50]"},
+  };
+  Write("plan.json", kPlan);
+  for (const auto& [text, error] : bad) {
+    Write("cam.json", text);
+    ExpectError(
+        Run("evaluate " + P("room.json") + " " + P("plan.json") + " --camera " + P("cam.json")),
+        "cam.json: " + std::string(error));
+  }
+  // A camera of the user's choosing replaces the recorded one: a narrower one sees less.
+  r = Run("evaluate " + P("room.json") + " " + P("plan.json") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double wide = nlohmann::json::parse(r.out)["coverage"].get<double>();
+  Write("cam.json", R"({"hfov_deg": 30})");
+  r = Run("evaluate " + P("room.json") + " " + P("plan.json") + " --json --camera " +
+          P("cam.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["camera"]["hfov_deg"], 30.0);
+  EXPECT_LT(j["coverage"].get<double>(), wide);
+  // kPlan has no path and its one viewpoint is not the room's start.
+  EXPECT_EQ(j["violations"]["count"], 1);
+  EXPECT_EQ(j["violations"]["by_kind"]["path_start"], 1);
 }
 
 TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {

@@ -80,6 +80,10 @@ TEST_P(Conformance, PlansAreCoveringCollisionFreeAndRecomputeTheSame) {
     EXPECT_NEAR(m.mean_abs_dyaw_rad, plan.metrics["mean_abs_dyaw_rad"].get<double>(), 1e-9)
         << where;
     EXPECT_EQ(m.n_viewpoints, plan.metrics["n_viewpoints"].get<int>()) << where;
+    EXPECT_NEAR(m.flight_time_s, plan.metrics["flight_time_s"].get<double>(), 1e-9) << where;
+    // The evaluator's own path checks (what --strict refuses) find nothing.
+    for (const Violation& v : m.violations)
+      ADD_FAILURE() << where << ": " << v.kind << ": " << v.detail;
   }
 }
 

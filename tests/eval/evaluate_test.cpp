@@ -207,7 +207,8 @@ TEST(Evaluate, AgreesWithIndependentImplementationOnGeneratedScenes) {
     for (bool truth : {false, true}) {
       const double ours = ComputeCoverage(s, poses, truth, EvalOptions{}).coverage();
       const double ref = RefCoverage(s, poses, truth);
-      EXPECT_NEAR(ours, ref, 0.01) << "config " << config << (truth ? " true world" : " reference");
+      EXPECT_NEAR(ours, ref, 0.001)
+          << "config " << config << (truth ? " true world" : " reference");
       std::printf("config %d %-10s ours %.5f reference %.5f difference %+.5f\n", config,
                   truth ? "true world" : "reference", ours, ref, ours - ref);
       EXPECT_GT(ours, 0.05);

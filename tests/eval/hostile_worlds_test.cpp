@@ -168,6 +168,10 @@ SimResult FlyWindow(const Scene& truth, const Plan& plan, int first, int n) {
   std::string what;
   EXPECT_EQ(WallCrossings(truth, traj, 0.0, &what), 0) << what;
   EXPECT_EQ(BoxEntries(truth, traj), 0);
+  // The evaluator's trajectory checks (what --strict refuses) find nothing.
+  for (const Violation& v : EvaluateRun(truth, r.run, EvalOptions{}).violations) {
+    ADD_FAILURE() << v.kind << ": " << v.detail;
+  }
   return r;
 }
 
