@@ -1,15 +1,17 @@
 // The fc-style baseline (see fc_style.h).
 //
-// Why the defaults are what they are. Each is the setting with the shortest mean plan at full
-// coverage on generated scenes of configs 1-5 (seeds 1-10); mean length / mean |dyaw|:
-// - tiles of 10 m (3 x 3 on a config-5 scene): 472 m / 0.75 rad; 5 m and 7.5 m tiles are
-//   1-2 % longer.
-// - four heights {0.5, 1.2, 1.8, 2.5}: 424 m / 0.75 rad. The greedy cover is not monotone in
-//   the candidate set: three or five heights give 454-472 m; two heights lose coverage.
+// Why the defaults are what they are. The candidate standoffs are the range every method may
+// use: 1.0 m to the camera's useful range (4.0 m) every 0.25 m. With them, the heights are the
+// setting with the least mean flight time (SPEC section 4) at full coverage on `bench global
+// --instances 4 --seed 777`, configs 1-5: three heights {0.5, 1.5, 2.5} fly 327-513 s
+// (234-335 m, |dyaw| 1.17-1.27 rad); four heights {0.5, 1.2, 1.8, 2.5} fly 445-688 s; three
+// heights with standoffs only to 3.0 m fly 327-542 s, four heights to 3.0 m 476-764 s. The far
+// standoffs see a whole 3 m wall in one oblique view, so the greedy cover needs fewer, more
+// oblique views: shorter plans, more |dyaw|, coarser images. The other settings were chosen
+// for the shortest mean plan at full coverage on configs 1-5 (seeds 1-10):
+// - tiles of 10 m (3 x 3 on a config-5 scene); 5 m and 7.5 m tiles are 1-2 % longer.
 // - a sample step of 0.5 m: finer steps are within 1 % for 50 % more plan time; 0.7 m is 6 %
 //   longer and 1.0 m loses coverage.
-// - distances 1.0..2.5 m every 0.5 m (steps of 0.25 m change nothing). A 3.0 m distance
-//   shortens the plan (306 m) but doubles |dyaw| (1.24 rad); it is available through the config.
 // - a greedy min gain of 0.005 m^2 (0.02 m^2 is 0.5 % shorter at 99.92 % coverage).
 // - each sub-space's path ends toward the next sub-space's centre (a free open path is 5 %
 //   longer); more ILS rounds change nothing, as the sub-space ATSPs have 5-40 nodes.

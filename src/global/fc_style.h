@@ -8,7 +8,8 @@
 
 namespace asip {
 
-/// Defaults give the shortest plans at full coverage on configs 1-5; fc_style.cpp says why.
+/// Candidate standoffs 1.0 m to the camera range every 0.25 m (as every method may use), the
+/// rest tuned for the least flight time at full coverage on configs 1-5; fc_style.cpp says why.
 struct FcStyleOptions {
   SubspaceOptions subspaces;           ///< free-space decomposition
   SurfaceCandidateOptions candidates;  ///< offsets along the normals; yaw = mean seen direction

@@ -12,8 +12,11 @@ namespace asip {
 
 struct SurfaceCandidateOptions {
   double sample_step_m = 0.5;  ///< spacing of the surface samples along each chain of faces, m
-  std::vector<double> distances_m = {1.0, 1.5, 2.0, 2.5};  ///< offsets along the normal, m
-  std::vector<double> heights_m = {0.5, 1.2, 1.8, 2.5};    ///< flight heights tried, m
+  /// Offsets along the normal, m: 1.0 m to the default camera's useful range (4.0 m) every
+  /// 0.25 m, the standoffs every method may use.
+  std::vector<double> distances_m = {1.0,  1.25, 1.5,  1.75, 2.0,  2.25, 2.5,
+                                     2.75, 3.0,  3.25, 3.5,  3.75, 4.0};
+  std::vector<double> heights_m = {0.5, 1.5, 2.5};  ///< flight heights tried, m
   double margin_m = 0.1;  ///< clearance a candidate keeps beyond the UAV radius, m
   std::vector<double> yaw_offsets_deg = {0.0};  ///< yaws tried around facing the normal, deg
   bool mean_direction_yaw = true;  ///< turn to the mean direction of the cells first seen

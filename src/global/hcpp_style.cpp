@@ -1,15 +1,18 @@
 // The hcpp-style baseline (see hcpp_style.h).
 //
-// Why the defaults are what they are. Each is the setting with the shortest mean plan at full
-// coverage on generated scenes of configs 1-5 (seeds 1-10); mean length / mean |dyaw|:
-// - tiles of 10 m: 444 m / 1.11 rad; 5 m and 7.5 m tiles are 2-6 % longer.
-// - four heights {0.5, 1.2, 1.8, 2.5}: 390 m / 1.04 rad; three or five heights give 419-444 m,
-//   two heights lose coverage.
+// Why the defaults are what they are. The candidate standoffs are the range every method may
+// use: 1.0 m to the camera's useful range (4.0 m) every 0.25 m. With them, the heights are the
+// setting with the least mean flight time (SPEC section 4) at full coverage on `bench global
+// --instances 4 --seed 777`, configs 1-5: three heights {0.5, 1.5, 2.5} fly 365-602 s
+// (244-358 m, |dyaw| 1.37-1.47 rad); four heights {0.5, 1.2, 1.8, 2.5} fly 450-732 s; three
+// heights with standoffs only to 3.0 m fly 352-610 s (about as fast: the far standoffs buy
+// hcpp-style little), four heights to 3.0 m 490-825 s. The other settings were chosen for the
+// shortest mean plan at full coverage on configs 1-5 (seeds 1-10):
+// - tiles of 10 m; 5 m and 7.5 m tiles are 2-6 % longer.
 // - a sample step of 0.5 m: 0.4 m is 1 % shorter for 30 % more plan time; 0.7 m is 3 % longer
 //   and 1.0 m loses coverage.
 // - yaw faces the surface: fans of -30/0/+30 deg are 4 % longer at 4x the plan time, the mean
 //   seen direction is as long with more |dyaw| (1.12 rad).
-// - distances as fc-style; a 3.0 m distance (323 m, 1.39 rad) is available through the config.
 // - a greedy min gain of 0.005 m^2 (0.02 m^2 is 2 % shorter at 99.93 % coverage).
 // - each sub-space's path ends toward the next sub-space's centre (a free open path is 5 %
 //   longer); more ILS rounds change nothing.

@@ -8,7 +8,9 @@
 
 namespace asip {
 
-/// Defaults give the shortest plans at full coverage on configs 1-5; hcpp_style.cpp says why.
+/// Candidate standoffs 1.0 m to the camera range every 0.25 m (as every method may use), the
+/// rest tuned for the least flight time at full coverage on configs 1-5; hcpp_style.cpp says
+/// why.
 struct HcppStyleOptions {
   SubspaceOptions subspaces;                                           ///< free-space decomposition
   SurfaceCandidateOptions candidates = {.mean_direction_yaw = false};  ///< facing the surface
