@@ -37,6 +37,27 @@ std::vector<int> ParseConfigList(const std::string& text, const std::string& fla
   return out;
 }
 
+std::vector<ExecutionMode> ParseExecutionList(const std::string& text) {
+  std::vector<ExecutionMode> out;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    try {
+      const ExecutionMode mode = ParseExecutionMode(text.substr(at, comma - at));
+      if (std::find(out.begin(), out.end(), mode) != out.end()) {
+        throw std::invalid_argument("repeated");
+      }
+      out.push_back(mode);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument(fmt::format(
+          "--execution: '{}' is not a list of distinct modes stop, clusters (e.g. stop,clusters)",
+          text));
+    }
+    at = comma + 1;
+  }
+  return out;
+}
+
 std::string FormatConfigList(const std::vector<int>& configs) {
   std::string out;
   for (size_t i = 0; i < configs.size();) {

@@ -11,6 +11,7 @@
 #include "config/plan_options_json.h"
 #include "config/sim_options_json.h"
 #include "formats/json_util.h"
+#include "harness/execution_report.h"
 #include "harness/mission_report.h"
 #include "harness/occlusion_figures.h"
 #include "harness/occlusion_report.h"
@@ -21,7 +22,7 @@ namespace asip::cli {
 namespace {
 
 struct MissionArgs {
-  std::string configs, json, config, sim_config;
+  std::string configs, json, config, sim_config, executions;
   MissionBenchOptions o;
   bool quiet = false;
 };
@@ -47,6 +48,7 @@ void Run(const MissionArgs& a, bool soak) {
   o.configs = ParseConfigList(a.configs);
   o.plan = LoadPlanOptions(a.config);
   o.sim = LoadSimOptions(a.sim_config);  // each mission's noise seed (soak: noise, window) is drawn
+  if (!a.executions.empty()) o.executions = ParseExecutionList(a.executions);
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
                                       : o.configs.size() * static_cast<size_t>(o.instances);
   ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
@@ -62,6 +64,7 @@ void Run(const MissionArgs& a, bool soak) {
     PrintSoakTable(report, std::cout);
   } else {
     PrintMissionBenchTable(report, std::cout);
+    if (o.executions.size() > 1) PrintExecutionComparison(report, std::cout);
   }
   if (!a.json.empty()) WriteFileAtomic(a.json, MissionBenchToJson(report, o).dump(2) + "\n");
 }
@@ -141,6 +144,9 @@ void AddBenchMissions(CLI::App& bench) {
     cmd->add_option("--obstacles", a->o.obstacles, "Hidden boxes per scene")
         ->capture_default_str()
         ->check(CLI::Range(0, 100));
+    cmd->add_option("--execution", a->executions,
+                    "Execution modes flown on every scene, side by side, e.g. stop,clusters "
+                    "(default: the simulator options' mode)");
     cmd->callback([a] { Run(*a, false); });
   }
   {

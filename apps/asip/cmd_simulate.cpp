@@ -25,6 +25,7 @@ void AddSimulate(CLI::App& app) {
     bool quiet = false, no_timing = false;
     SimOptions flags;  // the flags' values; the library's defaults until given
     std::string view = ToString(flags.view.adaptation);
+    std::string execution = ToString(flags.control.execution);
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
@@ -39,6 +40,11 @@ void AddSimulate(CLI::App& app) {
                   "position up to 1 m where turning is not enough)")
       ->capture_default_str()
       ->check(CLI::IsMember({"nominal", "yaw", "yaw+position"}));
+  cmd->add_option("--execution", a->execution,
+                  "clusters (one timed trajectory per cluster, viewpoints visited in passing) or "
+                  "stop (rest to rest at every viewpoint)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"stop", "clusters"}));
   cmd->add_option("--first-viewpoint", a->flags.limits.first_viewpoint,
                   "Start at this viewpoint of the plan (its leg is searched on the live map)")
       ->check(CLI::NonNegativeNumber);
@@ -62,6 +68,7 @@ void AddSimulate(CLI::App& app) {
     const SimOptions& f = a->flags;
     if (given("--view-adaptation")) so.view.adaptation = ParseViewAdaptation(a->view);
     if (a->no_adapt) so.view.adaptation = ViewAdaptation::kNominal;
+    if (given("--execution")) so.control.execution = ParseExecutionMode(a->execution);
     if (given("--max-viewpoints")) so.limits.max_viewpoints = f.limits.max_viewpoints;
     if (given("--first-viewpoint")) so.limits.first_viewpoint = f.limits.first_viewpoint;
     if (given("--lidar-noise-m")) so.sensors.lidar_noise_std_m = f.sensors.lidar_noise_std_m;

@@ -152,6 +152,21 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     Read(j, "", "guide_margin_m", 0.0, 5.0, &c.legs.guide_margin_m);
     Read(j, "", "static_planner", 0, 1, &c.legs.static_planner);
     Read(j, "", "static_sample_s", 1e-3, 10.0, &c.legs.static_sample_s);
+    if (j.contains("execution")) {
+      const std::string text = ReadString(j.at("execution"), "execution");
+      try {
+        c.execution = ParseExecutionMode(text);
+      } catch (const std::invalid_argument&) {
+        throw JsonPathError("execution", "'" + Printable(text) + "' is not one of stop, clusters");
+      }
+    }
+    Read(j, "", "waypoint_tolerance_m", 0.0, 10.0, &c.legs.waypoint_tolerance_m);
+    Read(j, "", "visit_tolerance_m", 1e-3, 10.0, &c.clusters.visit_tolerance_m);
+    Read(j, "", "visit_yaw_tolerance_deg", 1e-3, 180.0, &c.clusters.visit_yaw_tolerance_deg);
+    Read(j, "", "capture_speed_max_m_s", 0.0, 100.0, &c.clusters.capture_speed_max_m_s);
+    Read(j, "", "lateral_accel_m_s2", 1e-3, 100.0, &c.clusters.lateral_accel_m_s2);
+    Read(j, "", "blocked_check_m", 0.0, 100.0, &c.clusters.blocked_check_m);
+    Read(j, "", "miss_margin_m", 1e-3, 100.0, &c.clusters.miss_margin_m);
     const Json& mpc = Section(j, "", "mpc");
     Read(mpc, "mpc", "horizon", 1, 1000, &c.mpc.horizon);
     Read(mpc, "mpc", "safety_margin", 0.0, 5.0, &c.mpc.safety_margin);

@@ -38,7 +38,10 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
               {"view_decision_time_s", result->view_decision_time_s},
               {"position_shifts", result->position_shifts},
               {"direct_tracking", result->direct_tracking},
-              {"timed_out", result->timed_out}};
+              {"timed_out", result->timed_out},
+              {"cluster_plans", result->cluster_plans},
+              {"motion_replans", result->motion_replans},
+              {"handovers", result->handovers}};
   run.metrics = std::move(j);
   return m;
 }

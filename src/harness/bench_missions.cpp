@@ -31,6 +31,7 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   const Scene scene = GenerateScene(g);
   const Plan plan = PlanScene(scene, "asip", o.plan);
   SimOptions so = o.sim;
+  so.control.execution = s->execution;
   const int n = static_cast<int>(plan.viewpoints.size());
   if (o.missions > 0 && o.window_viewpoints > 0 && n > o.window_viewpoints) {
     // The window's start was drawn as a fraction in [0, 1e6): place it in this plan.
@@ -62,6 +63,10 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   s->collisions = m.collisions;
   s->hang = r.timed_out;
   s->sim_time_s = r.sim_time_s;
+  s->v_max_m_s = so.uav.v_max_m_s;
+  s->handovers = r.handovers;
+  s->motion_replans = r.motion_replans;
+  s->replan_times_s = r.replan_times_s;
   if (o.keep_runs) {
     OmitTimings(&r.run);
     s->run = std::move(r.run);
@@ -78,15 +83,20 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
   }
   std::vector<MissionSample> list;
   if (o.missions == 0) {
+    const std::vector<ExecutionMode> modes =
+        o.executions.empty() ? std::vector<ExecutionMode>{o.sim.control.execution} : o.executions;
     for (int config : o.configs) {
       for (int i = 0; i < o.instances; ++i) {
-        MissionSample s;
-        s.index = static_cast<int>(list.size());
-        s.config = config;
-        s.scene_seed = o.seed + static_cast<uint64_t>(i);
-        s.obstacles = o.obstacles;
-        s.noise_std_m = o.sim.sensors.lidar_noise_std_m;
-        list.push_back(s);
+        for (ExecutionMode mode : modes) {
+          MissionSample s;
+          s.index = static_cast<int>(list.size());
+          s.config = config;
+          s.scene_seed = o.seed + static_cast<uint64_t>(i);
+          s.obstacles = o.obstacles;
+          s.noise_std_m = o.sim.sensors.lidar_noise_std_m;
+          s.execution = mode;
+          list.push_back(s);
+        }
       }
     }
     return list;
@@ -100,6 +110,7 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
     s.obstacles = Draw(rng, 0, o.max_obstacles);
     s.noise_std_m = Draw(rng, 0, 1) == 1 ? o.noise_std_m : 0.0;
     s.first_viewpoint = Draw(rng, 0, 999999);  // a fraction, placed once the plan is known
+    s.execution = o.sim.control.execution;
     list.push_back(s);
   }
   return list;

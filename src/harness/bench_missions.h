@@ -16,11 +16,13 @@ namespace asip {
 
 struct MissionBenchOptions {
   std::vector<int> configs = {1, 2, 3, 4, 5};  ///< scene configurations (SPEC section 5)
-  int instances = 10;      ///< scenes per configuration (missions: fixed grid configs x instances)
-  uint64_t seed = 1;       ///< instance i uses seed + i; the soak draws everything from it
-  int obstacles = 5;       ///< hidden boxes per scene (fixed grid)
-  int threads = 1;         ///< missions flown at once (results do not depend on it)
-  SimOptions sim;          ///< the simulator's settings for every mission
+  int instances = 10;  ///< scenes per configuration (missions: fixed grid configs x instances)
+  uint64_t seed = 1;   ///< instance i uses seed + i; the soak draws everything from it
+  int obstacles = 5;   ///< hidden boxes per scene (fixed grid)
+  int threads = 1;     ///< missions flown at once (results do not depend on it)
+  SimOptions sim;      ///< the simulator's settings for every mission
+  /// Missions: every scene flown once per mode, side by side; empty: sim's mode only.
+  std::vector<ExecutionMode> executions;
   GlobalPlanOptions plan;  ///< the global planner's settings (method asip)
 
   /// Soak: `missions` > 0 replaces the grid by that many randomized missions: a config drawn
@@ -42,6 +44,7 @@ struct MissionSample {
   uint64_t scene_seed = 0;
   int obstacles = 0;
   double noise_std_m = 0.0;
+  ExecutionMode execution = ExecutionMode::kClusters;  ///< how the plan was flown
   int first_viewpoint = 0;
   int viewpoints_flown = 0;  ///< viewpoints the mission was asked to fly
   int visited = 0;           ///< reached within tolerance
@@ -55,8 +58,12 @@ struct MissionSample {
   std::string error;         ///< the exception's message
   double wall_time_s = 0.0;  ///< plan + flight + evaluation [s]
   double sim_time_s = 0.0;
-  std::vector<std::string> reasons;  ///< "id: reason" of each unreachable viewpoint
-  std::optional<Run> run;            ///< with keep_runs: the run (its plan inside), timings omitted
+  double v_max_m_s = 1.0;              ///< the UAV's speed limit [m/s]
+  int handovers = 0;                   ///< viewpoints flown to as stop-mode legs in cluster flight
+  int motion_replans = 0;              ///< cluster paths re-planned in motion for a blocked path
+  std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]
+  std::vector<std::string> reasons;    ///< "id: reason" of each unreachable viewpoint
+  std::optional<Run> run;  ///< with keep_runs: the run (its plan inside), timings omitted
 };
 
 struct MissionBenchReport {

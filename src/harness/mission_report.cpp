@@ -19,6 +19,9 @@ nlohmann::ordered_json SampleJson(const MissionSample& s) {
   j["config"] = s.config;
   j["scene_seed"] = s.scene_seed;
   j["obstacles"] = s.obstacles;
+  j["execution"] = ToString(s.execution);
+  j["handovers"] = s.handovers;
+  j["motion_replans"] = s.motion_replans;
   j["noise_std_m"] = s.noise_std_m;
   j["first_viewpoint"] = s.first_viewpoint;
   j["viewpoints_flown"] = s.viewpoints_flown;

@@ -91,6 +91,27 @@ double FeasibilityCost(const Eigen::Matrix3Xd& ctrl, double interval, double v_m
   return cost;
 }
 
+double WaypointCost(const Eigen::Matrix3Xd& ctrl, const std::vector<WaypointTarget>& waypoints,
+                    double tolerance, Eigen::Matrix3Xd* gradient) {
+  double cost = 0.0;
+  const double tol2 = tolerance * tolerance;
+  for (const WaypointTarget& w : waypoints) {
+    const int k = w.knot;
+    if (k < 0 || k + 2 >= ctrl.cols()) continue;
+    const Vec3 d = (ctrl.col(k) + 4.0 * ctrl.col(k + 1) + ctrl.col(k + 2)) / 6.0 - w.p;
+    const double excess = d.squaredNorm() - tol2;
+    if (excess <= 0.0) continue;
+    cost += excess * excess;
+    if (gradient) {
+      const Vec3 g = 4.0 * excess * d / 6.0;  // d/dB of excess^2, times dB/dP_k
+      gradient->col(k) += g;
+      gradient->col(k + 1) += 4.0 * g;
+      gradient->col(k + 2) += g;
+    }
+  }
+  return cost;
+}
+
 BsplineCostTerms TotalCost(const Eigen::Matrix3Xd& ctrl, const BsplineCostContext& c,
                            Eigen::Matrix3Xd* gradient) {
   BsplineCostTerms t;
@@ -111,6 +132,10 @@ BsplineCostTerms TotalCost(const Eigen::Matrix3Xd& ctrl, const BsplineCostContex
   }
   add(w.feasibility, &t.feasibility,
       [&] { return FeasibilityCost(ctrl, c.interval, c.v_max, c.a_max, gp); });
+  if (c.waypoints && !c.waypoints->empty()) {
+    add(w.waypoint, &t.waypoint,
+        [&] { return WaypointCost(ctrl, *c.waypoints, c.waypoint_tolerance, gp); });
+  }
   return t;
 }
 

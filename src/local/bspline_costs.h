@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "local/collision_field.h"
 
@@ -32,13 +33,27 @@ double CollisionCost(const Eigen::Matrix3Xd& ctrl, const CollisionField& field, 
 double FeasibilityCost(const Eigen::Matrix3Xd& ctrl, double interval, double v_max, double a_max,
                        Eigen::Matrix3Xd* gradient);
 
+/// A point the curve must pass near: the cubic's position at knot t_k = k dt, which is
+/// (P_k + 4 P_{k+1} + P_{k+2}) / 6.
+struct WaypointTarget {
+  int knot = 0;           ///< k, in 0..num_segments
+  Vec3 p = Vec3::Zero();  ///< the point [m]
+};
+
+/// J_waypoint = sum_j max(0, ||B(t_kj) - w_j||^2 - tolerance^2)^2 [m^4]: zero while the curve is
+/// within `tolerance` of every waypoint at its knot, which keeps the viewpoints on the curve
+/// while the smoothness term rounds the corners between them.
+double WaypointCost(const Eigen::Matrix3Xd& ctrl, const std::vector<WaypointTarget>& waypoints,
+                    double tolerance, Eigen::Matrix3Xd* gradient);
+
 /// Weights of the terms, a_control J_control + a_smooth J_smooth + a_collision J_collision +
-/// a_feasibility J_feasibility.
+/// a_feasibility J_feasibility + a_waypoint J_waypoint.
 struct BsplineCostWeights {
   double control = 1.0;      ///< a_control [1/m^2]
   double smooth = 10.0;      ///< a_smooth [1/m^2]
   double collision = 100.0;  ///< a_collision [1/m^2]
   double feasibility = 1.0;  ///< a_feasibility [-]
+  double waypoint = 1e6;     ///< a_waypoint [1/m^4]
 };
 
 /// The terms' values at one set of control points (unweighted) and the weighted total.
@@ -47,17 +62,20 @@ struct BsplineCostTerms {
   double smooth = 0.0;
   double collision = 0.0;
   double feasibility = 0.0;
+  double waypoint = 0.0;
   double total = 0.0;
 };
 
 /// Everything the total cost depends on besides the control points.
 struct BsplineCostContext {
-  const Eigen::Matrix3Xd* reference = nullptr;  ///< guide control points R (3 x n)
-  const CollisionField* field = nullptr;        ///< obstacles; null skips J_collision
-  double clearance = 0.5;                       ///< distance J_collision asks for [m]
-  double interval = 0.25;                       ///< knot interval dt [s]
-  double v_max = 1.0;                           ///< [m/s]
-  double a_max = 1.0;                           ///< [m/s^2]
+  const Eigen::Matrix3Xd* reference = nullptr;             ///< guide control points R (3 x n)
+  const CollisionField* field = nullptr;                   ///< obstacles; null skips J_collision
+  double clearance = 0.5;                                  ///< distance J_collision asks for [m]
+  double interval = 0.25;                                  ///< knot interval dt [s]
+  double v_max = 1.0;                                      ///< [m/s]
+  double a_max = 1.0;                                      ///< [m/s^2]
+  const std::vector<WaypointTarget>* waypoints = nullptr;  ///< null or empty skips J_waypoint
+  double waypoint_tolerance = 0.1;  ///< distance J_waypoint allows at each waypoint [m]
   BsplineCostWeights weights;
 };
 

@@ -33,11 +33,11 @@ void Validate(const BsplineOptimizerOptions& o) {
   if (!(o.uav.radius_m >= 0) || !(o.safety_margin >= 0) || !(o.uav.v_max_m_s > 0) ||
       !(o.uav.a_max_m_s2 > 0) || !(o.knot_interval > 0) || o.max_iterations < 1 ||
       o.max_retries < 0 || !(o.collision_weight_growth >= 1) || !(o.check_step > 0) ||
-      !(o.relative_decrease >= 0)) {
+      !(o.relative_decrease >= 0) || !(o.waypoint_tolerance >= 0)) {
     throw std::invalid_argument(
         "BsplineOptimizerOptions: radius and margin must be >= 0, v_max, a_max, knot_interval "
         "and check_step > 0, max_iterations >= 1, max_retries >= 0, growth >= 1, "
-        "relative_decrease >= 0");
+        "relative_decrease and waypoint_tolerance >= 0");
   }
 }
 
@@ -45,6 +45,19 @@ double PolylineLength(const std::vector<Vec3>& p) {
   double len = 0.0;
   for (size_t i = 1; i < p.size(); ++i) len += (p[i] - p[i - 1]).norm();
   return len;
+}
+
+// Largest distance from a target to the curve sampled every `step` seconds [m].
+double WaypointError(const UniformBSpline& s, const std::vector<WaypointTarget>& targets,
+                     double step) {
+  const std::vector<Vec3> pts = s.Sample(step);
+  double worst = 0.0;
+  for (const WaypointTarget& w : targets) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : pts) best = std::min(best, (p - w.p).norm());
+    worst = std::max(worst, best);
+  }
+  return worst;
 }
 
 double MinClearance(const UniformBSpline& s, const CollisionField& field, double step) {
@@ -119,7 +132,9 @@ std::vector<Vec3> BuildGuidePath(const std::vector<Vec3>& waypoints, const Colli
 }
 
 Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
-                                    const BsplineOptimizerOptions& o, double* interval) {
+                                    const BsplineOptimizerOptions& o, double* interval,
+                                    const std::vector<int>& waypoint_vertices,
+                                    std::vector<WaypointTarget>* waypoints) {
   if (guide.empty()) throw std::invalid_argument("GuideControlPoints: empty guide path");
   const double length = PolylineLength(guide);
   const double total = TrapezoidalDuration(length, o.uav.v_max_m_s, o.uav.a_max_m_s2);
@@ -135,6 +150,26 @@ Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
   std::vector<Vec3> pts = PointsAtArcLengths(guide, s);
   pts.front() = guide.front();  // exactly, not up to rounding
   pts.back() = guide.back();
+  if (waypoints) waypoints->clear();
+  double arc = 0.0;
+  int vertex = 0;
+  for (int v : waypoint_vertices) {
+    if (v < 0 || v >= static_cast<int>(guide.size())) {
+      throw std::invalid_argument(
+          fmt::format("GuideControlPoints: waypoint vertex {} outside the guide of {} points", v,
+                      guide.size()));
+    }
+    for (; vertex < v; ++vertex) arc += (guide[vertex + 1] - guide[vertex]).norm();
+    for (; vertex > v; --vertex) arc -= (guide[vertex] - guide[vertex - 1]).norm();
+    // The sample nearest the vertex's arc length moves onto it; the curve passes the ends
+    // exactly, so they need no target.
+    const int j = static_cast<int>(std::lower_bound(s.begin(), s.end(), arc) - s.begin());
+    int best = std::clamp(j, 0, m);
+    if (best > 0 && arc - s[best - 1] < s[best] - arc) --best;
+    if (best == 0 || best == m) continue;
+    pts[best] = guide[v];
+    if (waypoints) waypoints->push_back({best + 1, guide[v]});
+  }
   Eigen::Matrix3Xd ctrl(3, m + 1 + 2 * (kFixed - 1));
   for (int c = 0; c < kFixed - 1; ++c) {
     ctrl.col(c) = pts.front();
@@ -146,7 +181,8 @@ Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
 }
 
 StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const CollisionField& field,
-                                 const BsplineOptimizerOptions& o) {
+                                 const BsplineOptimizerOptions& o,
+                                 const std::vector<int>& waypoint_vertices) {
   Validate(o);
   if (guide.size() < 2) {
     throw std::invalid_argument(
@@ -156,7 +192,8 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
   StaticPlanResult r;
   r.guide_path = guide;
   double dt = o.knot_interval;
-  const Eigen::Matrix3Xd reference = GuideControlPoints(guide, o, &dt);
+  std::vector<WaypointTarget> targets;
+  const Eigen::Matrix3Xd reference = GuideControlPoints(guide, o, &dt, waypoint_vertices, &targets);
   Eigen::Matrix3Xd ctrl = reference;
 
   BsplineCostContext ctx;
@@ -167,6 +204,8 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
   ctx.v_max = o.uav.v_max_m_s;
   ctx.a_max = o.uav.a_max_m_s2;
   ctx.weights = o.weights;
+  ctx.waypoints = &targets;
+  ctx.waypoint_tolerance = o.waypoint_tolerance;
 
   LBFGSpp::LBFGSParam<double> param;
   param.epsilon = o.gradient_tolerance;
@@ -208,6 +247,7 @@ StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const Collision
   if (ratio > 1.0) spline.set_interval(dt * ratio * (1.0 + 1e-9));
   r.time_scale = ratio;
   r.min_clearance = MinClearance(spline, field, o.check_step);
+  r.waypoint_error = WaypointError(spline, targets, o.check_step);
   r.trajectory = std::move(spline);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -26,6 +26,8 @@ struct BsplineOptimizerOptions {
   int max_retries = 3;                   ///< extra attempts with a larger collision weight
   double collision_weight_growth = 4.0;  ///< factor on a_collision per retry [-]
   double check_step = 0.05;              ///< time step of the result's collision check [s]
+  double waypoint_tolerance = 0.1;       ///< J_waypoint keeps the curve this near each waypoint
+                                         ///< vertex given to OptimizeBspline [m]
   GridSearchOptions search;              ///< the grid search joining blocked waypoint pairs
 };
 
@@ -48,6 +50,7 @@ struct StaticPlanResult {
   int iterations = 0;             ///< L-BFGS iterations over all attempts
   double collision_weight = 0.0;  ///< a_collision of the last attempt
   double min_clearance = 0.0;     ///< smallest field distance along the trajectory [m]
+  double waypoint_error = 0.0;    ///< largest distance from a waypoint vertex to the curve [m]
   double time_scale = 1.0;        ///< knot interval stretch applied for the v/a limits [-]
   double time_s = 0.0;            ///< wall-clock time [s]
 };
@@ -59,17 +62,24 @@ std::vector<Vec3> BuildGuidePath(const std::vector<Vec3>& waypoints, const Colli
 
 /// Initial control points: samples of a trapezoidal (v_max, a_max) motion along `guide` at a
 /// uniform knot interval of at most knot_interval, the ends tripled (the first and last k - 1 =
-/// 3 control points fixed to start and goal). Returns the interval through `*interval`.
+/// 3 control points fixed to start and goal). Returns the interval through `*interval`. Each
+/// guide vertex index in `waypoint_vertices` moves its nearest sample onto it and is returned
+/// in `*waypoints` (when not null) as a target at that sample's knot.
 Eigen::Matrix3Xd GuideControlPoints(const std::vector<Vec3>& guide,
-                                    const BsplineOptimizerOptions& options, double* interval);
+                                    const BsplineOptimizerOptions& options, double* interval,
+                                    const std::vector<int>& waypoint_vertices = {},
+                                    std::vector<WaypointTarget>* waypoints = nullptr);
 
 /// Optimises the spline along an already collision-free `guide` (at least 2 points): L-BFGS
 /// over the free control points, retried with a_collision x growth while the sampled curve
 /// comes closer than the UAV's radius to the field, then the knot interval stretched until the
-/// speed and acceleration bounds hold. @throws std::invalid_argument for fewer than 2 points or
-/// bad options.
+/// speed and acceleration bounds hold. The guide vertices listed in `waypoint_vertices`
+/// (viewpoints inside a cluster) add J_waypoint, which keeps the curve within
+/// waypoint_tolerance of them. @throws std::invalid_argument for fewer than 2 points, bad options
+/// or a waypoint vertex outside the guide.
 StaticPlanResult OptimizeBspline(const std::vector<Vec3>& guide, const CollisionField& field,
-                                 const BsplineOptimizerOptions& options = {});
+                                 const BsplineOptimizerOptions& options = {},
+                                 const std::vector<int>& waypoint_vertices = {});
 
 /// The static planner: BuildGuidePath then OptimizeBspline. Inside a cluster `waypoints` are its
 /// ordered viewpoints; between clusters {current position, first viewpoint of the next one}.

@@ -15,6 +15,18 @@ struct LegPlannerOptions {
   double guide_margin_m = 0.15;  ///< guide paths keep the UAV radius + this from the map [m]
   bool static_planner = true;    ///< smooth each guide path into a B-spline
   double static_sample_s = 0.1;  ///< the spline is handed to the MPC sampled this often [s]
+  /// A cluster's spline keeps within this of each of its viewpoints (J_waypoint) [m].
+  double waypoint_tolerance_m = 0.1;
+  double cluster_sample_s = 0.05;  ///< a cluster's spline is sampled this often [s]
+};
+
+/// A cluster's path on the live map: a dense polyline through its viewpoints and where along it
+/// each viewpoint lies.
+struct ClusterPath {
+  std::vector<Vec3> points;            ///< the B-spline sampled, else the guide polyline
+  std::vector<double> viewpoint_arcs;  ///< per marked waypoint, the arc length nearest it [m]
+  bool optimized = false;              ///< the B-spline was flown (not the guide polyline)
+  double waypoint_error_m = 0.0;       ///< largest distance from a marked waypoint to the path
 };
 
 /// Plans legs on `field` (which must outlive it) for a UAV of `uav`, below a ceiling at
@@ -28,6 +40,11 @@ class LegPlanner {
   /// planner succeeds), or the waypoints themselves when the grid search finds none (the MPC
   /// still keeps clear).
   std::vector<Vec3> Plan(const std::vector<Vec3>& waypoints);
+
+  /// The path through `waypoints` (the UAV's position first) as one B-spline that keeps within
+  /// waypoint_tolerance_m of the waypoints listed in `marked` (increasing indices), or the guide
+  /// polyline when the spline still collides, or the waypoints when no guide is found.
+  ClusterPath PlanCluster(const std::vector<Vec3>& waypoints, const std::vector<int>& marked);
 
   /// Whether the grid search finds any path from `from` to `to` that keeps the bare radius.
   bool Connected(const Vec3& from, const Vec3& to) const;

@@ -40,6 +40,10 @@ struct SimResult {
   int direct_tracking = 0;            ///< control periods tracked without the MPC (it kept braking)
   int position_shifts = 0;            ///< bounded position shifts flown (yaw+position adaptation)
   bool timed_out = false;             ///< max_duration_s or max_wall_time_s reached
+  int cluster_plans = 0;              ///< cluster trajectories planned (cluster flight)
+  int motion_replans = 0;             ///< of which re-planned in motion for a blocked path
+  int handovers = 0;                  ///< viewpoints flown to as stop-mode legs in cluster flight
+  std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]
 };
 
 /// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below

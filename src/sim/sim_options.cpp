@@ -7,6 +7,16 @@
 
 namespace asip {
 
+std::string ToString(ExecutionMode mode) {
+  return mode == ExecutionMode::kStop ? "stop" : "clusters";
+}
+
+ExecutionMode ParseExecutionMode(const std::string& text) {
+  if (text == "stop") return ExecutionMode::kStop;
+  if (text == "clusters") return ExecutionMode::kClusters;
+  throw std::invalid_argument("execution mode '" + text + "' is not one of stop, clusters");
+}
+
 void ValidateSimOptions(const SimOptions& o) {
   const SimSensorOptions& s = o.sensors;
   const SimControlOptions& c = o.control;
@@ -39,6 +49,14 @@ void ValidateSimOptions(const SimOptions& o) {
     throw std::invalid_argument(
         "simulate: down sensor rate must not be negative, its rays and range positive, its "
         "field of view in (0, 180) deg");
+  }
+  const ClusterFlightOptions& k = c.clusters;
+  if (!(k.visit_tolerance_m > 0) || !(k.visit_yaw_tolerance_deg > 0) ||
+      !(k.capture_speed_max_m_s >= 0) || !(k.lateral_accel_m_s2 > 0) || !(k.blocked_check_m >= 0) ||
+      !(k.miss_margin_m > 0) || !(c.legs.waypoint_tolerance_m >= 0)) {
+    throw std::invalid_argument(
+        "simulate: visit tolerances, lateral acceleration and miss margin must be positive, "
+        "capture speed, blocked check and waypoint tolerance not negative");
   }
   if (s.lidar_horizontal_beams <= 0 || s.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
@@ -88,6 +106,14 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["guide_margin_m"] = c.legs.guide_margin_m;
   j["static_planner"] = c.legs.static_planner;
   j["static_sample_s"] = c.legs.static_sample_s;
+  j["execution"] = ToString(c.execution);
+  j["waypoint_tolerance_m"] = c.legs.waypoint_tolerance_m;
+  j["visit_tolerance_m"] = c.clusters.visit_tolerance_m;
+  j["visit_yaw_tolerance_deg"] = c.clusters.visit_yaw_tolerance_deg;
+  j["capture_speed_max_m_s"] = c.clusters.capture_speed_max_m_s;
+  j["lateral_accel_m_s2"] = c.clusters.lateral_accel_m_s2;
+  j["blocked_check_m"] = c.clusters.blocked_check_m;
+  j["miss_margin_m"] = c.clusters.miss_margin_m;
   j["mpc"] = {{"horizon", c.mpc.horizon},
               {"safety_margin", c.mpc.safety_margin},
               {"obstacle_radius", c.mpc.obstacle_radius},

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "local/mpc.h"
 #include "sensing/camera.h"
@@ -37,6 +38,27 @@ struct SimSensorOptions {
   uint64_t noise_seed = 1;         ///< seed of the range noise
 };
 
+/// How the plan is flown.
+enum class ExecutionMode {
+  kStop,      ///< rest to rest from one viewpoint to the next, each held until reached
+  kClusters,  ///< one timed trajectory per cluster through its viewpoints, joined in motion
+};
+std::string ToString(ExecutionMode mode);
+/// "stop" or "clusters"; @throws std::invalid_argument otherwise.
+ExecutionMode ParseExecutionMode(const std::string& text);
+
+/// Cluster flight (ExecutionMode::kClusters): the visit rule, the speed limits of the time law,
+/// and when a viewpoint is handed to a stop-mode leg instead.
+struct ClusterFlightOptions {
+  double visit_tolerance_m = 0.2;        ///< visited when the UAV passes this near [m]
+  double visit_yaw_tolerance_deg = 5.0;  ///< ... with the yaw this near the planned one [deg]
+  double capture_speed_max_m_s = 0.0;    ///< speed limit at the viewpoints; 0: v_max [m/s]
+  double lateral_accel_m_s2 = 1.0;       ///< centripetal acceleration of the time law [m/s^2]
+  double blocked_check_m = 3.0;          ///< the path this far ahead is checked against the map [m]
+  /// Past a viewpoint by this arc length without a visit: it is flown to as a stop-mode leg [m].
+  double miss_margin_m = 0.5;
+};
+
 /// The control loop: its rates, when a viewpoint counts as reached, the leg guides and the
 /// tracking MPC.
 struct SimControlOptions {
@@ -49,6 +71,8 @@ struct SimControlOptions {
   LegPlannerOptions legs;          ///< guide paths and their B-splines (ViGO-style)
   MpcOptions mpc;                  ///< the tracking MPC (its dt is set from control_hz)
   FollowOptions follow;            ///< the reference along the path
+  ExecutionMode execution = ExecutionMode::kClusters;  ///< stop at every viewpoint, or fly clusters
+  ClusterFlightOptions clusters;                       ///< cluster flight
 };
 
 /// When the mission re-plans a leg, skips a viewpoint or stops, and which viewpoints it flies.

@@ -57,6 +57,10 @@ SimOptions Modified() {
   o.control.mpc.position_weight = 2, o.control.mpc.velocity_weight = 0.5,
   o.control.mpc.input_weight = 0.2;
   o.control.follow.v_ref = 0.8, o.control.follow.a_ref = 0.5;
+  o.control.execution = ExecutionMode::kStop, o.control.legs.waypoint_tolerance_m = 0.15;
+  ClusterFlightOptions& k = o.control.clusters;
+  k.visit_tolerance_m = 0.25, k.visit_yaw_tolerance_deg = 4, k.capture_speed_max_m_s = 0.5;
+  k.lateral_accel_m_s2 = 0.7, k.blocked_check_m = 2.5, k.miss_margin_m = 0.6;
   o.map.resolution_m = 0.2, o.map.prob_hit = 0.8, o.map.prob_miss = 0.3;
   o.map.clamp_min = 0.1, o.map.clamp_max = 0.95, o.map.occupancy_threshold = 0.6;
   o.map.insert_max_range_m = 5, o.map.max_voxels = 1'000'000;
@@ -171,6 +175,14 @@ TEST(SimOptionsJson, ErrorsNameTheFileAndPath) {
             "cfg.json: view_adaptation: expected a string, got a number");
   EXPECT_EQ(ErrorOf(R"({"adapt": false, "view_adaptation": "yaw"})"),
             "cfg.json: view_adaptation: 'yaw' contradicts adapt = false (no adaptation)");
+  // the execution mode and the cluster flight's tolerances
+  EXPECT_EQ(ErrorOf(R"({"execution": "fly"})"),
+            "cfg.json: execution: 'fly' is not one of stop, clusters");
+  EXPECT_EQ(ErrorOf(R"({"execution": true})"),
+            "cfg.json: execution: expected a string, got a boolean");
+  EXPECT_EQ(
+      ErrorOf(R"({"visit_yaw_tolerance_deg": 0})").rfind("cfg.json: visit_yaw_tolerance_deg: ", 0),
+      0u);
   // sections that are not objects
   EXPECT_EQ(ErrorOf(R"({"mpc": [1]})"), "cfg.json: mpc: expected an object, got an array");
   EXPECT_EQ(ErrorOf(R"({"view": {"planner": 3}})"),

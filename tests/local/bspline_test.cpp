@@ -170,16 +170,33 @@ TEST(BsplineCosts, AnalyticGradientsMatchFiniteDifferences) {
           return FeasibilityCost(p, 0.9, 1.0, 1.0, g);
         },
         "feasibility");
+    const std::vector<WaypointTarget> targets = {{2, Vec3(0.3, -0.2, 0.1)}, {7, Vec3(1, 1, 1)}};
+    ExpectGradient(
+        x,
+        [&](const Eigen::Matrix3Xd& p, Eigen::Matrix3Xd* g) {
+          return WaypointCost(p, targets, 0.05, g);
+        },
+        "waypoint");
     BsplineCostContext ctx;
     ctx.reference = &ref;
     ctx.field = &field;
     ctx.clearance = 0.8;
     ctx.interval = 0.9;
+    ctx.waypoints = &targets;
     ExpectGradient(
         x,
         [&](const Eigen::Matrix3Xd& p, Eigen::Matrix3Xd* g) { return TotalCost(p, ctx, g).total; },
         "total");
   }
+}
+
+TEST(BsplineCosts, WaypointCostByHand) {
+  // Knot 1 of these points is (P1 + 4 P2 + P3) / 6 = (0, 0.5, 0): 0.5 m from the target.
+  Eigen::Matrix3Xd p = Eigen::Matrix3Xd::Zero(3, 5);
+  p.col(2) = Vec3(0, 0.75, 0);
+  const std::vector<WaypointTarget> targets = {{1, Vec3::Zero()}};
+  EXPECT_NEAR(WaypointCost(p, targets, 0.3, nullptr), std::pow(0.25 - 0.09, 2), 1e-12);
+  EXPECT_EQ(WaypointCost(p, targets, 0.5, nullptr), 0.0);  // within the tolerance: free
 }
 
 TEST(ShapeField, DistancesAndGradientsByHand) {
@@ -287,6 +304,34 @@ TEST(StaticPlanner, ClusterTrajectoryStaysNearViewpoints) {
     for (const Vec3& p : samples) best = std::min(best, (p - v).norm());
     EXPECT_LT(best, 0.4) << v.transpose();
   }
+}
+
+TEST(StaticPlanner, WaypointTermKeepsTheCurveAtTheViewpoints) {
+  // A zigzag through 10 viewpoints 1 m apart: without the waypoint term the smoothness term cuts
+  // the corners by far more than 0.1 m; with it every viewpoint stays within ~0.1 m.
+  std::vector<Vec3> vps;
+  for (int i = 0; i < 10; ++i) vps.push_back(Vec3(1.0 * i, 0.8 * (i % 2), 1.5));
+  const ShapeField field({{Vec3(-1, 2.0, 0), Vec3(11, 2.2, 3)}}, {});
+  BsplineOptimizerOptions o;
+  o.waypoint_tolerance = 0.1;
+  std::vector<int> all;
+  for (int i = 0; i < 10; ++i) all.push_back(i);
+  const StaticPlanResult free = OptimizeBspline(vps, field, o);
+  const StaticPlanResult held = OptimizeBspline(vps, field, o, all);
+  ASSERT_EQ(held.status, StaticPlanStatus::kOptimized);
+  const auto worst = [&](const UniformBSpline& s) {
+    double w = 0;
+    for (const Vec3& v : vps) {
+      double best = 1e9;
+      for (const Vec3& p : s.Sample(0.01)) best = std::min(best, (p - v).norm());
+      w = std::max(w, best);
+    }
+    return w;
+  };
+  EXPECT_GT(worst(*free.trajectory), 0.15);
+  EXPECT_LT(worst(*held.trajectory), 0.12);
+  EXPECT_NEAR(held.waypoint_error, worst(*held.trajectory), 0.03);
+  EXPECT_THROW(OptimizeBspline(vps, field, o, {10}), std::invalid_argument);
 }
 
 TEST(StaticPlanner, BetweenClustersDetoursAroundWall) {

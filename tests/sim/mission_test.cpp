@@ -120,11 +120,14 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
   const Plan plan =
       StraightPlan(s.start, {Vp(0, Vec3(6, 3, 2.2), -1.5708), Vp(1, Vec3(6, 3.5, 0.8), -1.5708),
                              Vp(2, Vec3(9, 3, 1.0), 0.0)});
-  SimOptions blind;
+  SimOptions blind;  // the stop-mode descent onto the box
+  blind.control.execution = ExecutionMode::kStop;
   blind.sensors.down_hz = 0;
   const SimResult without = RunMission(s, plan, blind);
   EXPECT_GT(without.collisions, 0) << "the scene no longer tests the blind spot";
-  const SimResult r = RunMission(s, plan);
+  SimOptions stop;
+  stop.control.execution = ExecutionMode::kStop;
+  const SimResult r = RunMission(s, plan, stop);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GE(r.min_clearance_m, 0.3);
   ASSERT_EQ(r.unreachable.size(), 1u);
@@ -132,6 +135,10 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
   EXPECT_NE(r.unreachable[0].reason.find("inside an obstacle"), std::string::npos)
       << r.unreachable[0].reason;
   EXPECT_EQ(r.run.visits.size(), 2u);
+  const SimResult clusters = RunMission(s, plan);  // cluster flight keeps off the box too
+  EXPECT_EQ(clusters.collisions, 0);
+  EXPECT_GE(clusters.min_clearance_m, 0.3);
+  EXPECT_EQ(clusters.run.visits.size() + clusters.unreachable.size(), 3u);
 }
 
 // A hidden box across the whole room: the viewpoints behind it are closed off on the live
@@ -164,6 +171,38 @@ TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
 #ifndef __SANITIZE_ADDRESS__  // a Release figure: ASan + UBSan slow the flight several times
   EXPECT_GT(r.sim_time_s / r.wall_time_s, 5.0) << "real-time factor";
 #endif
+}
+
+// Cluster flight: the viewpoints of a zigzag are visited in passing (within the visit
+// tolerances), near the cruise speed between the first and the last.
+TEST(Mission, ClustersFlyThroughViewpointsWithoutStopping) {
+  const Scene s = Room(12, 6);
+  const Plan plan =
+      StraightPlan(s.start, {Vp(0, Vec3(3, 3, 1), 0.0), Vp(1, Vec3(5, 2.2, 1), 0.0),
+                             Vp(2, Vec3(7, 3.5, 1), 0.3), Vp(3, Vec3(9, 2.5, 1), 0.0)});
+  SimOptions stop;
+  stop.control.execution = ExecutionMode::kStop;
+  const SimResult rs = RunMission(s, plan, stop);
+  const SimResult rc = RunMission(s, plan);  // clusters by default
+  ASSERT_EQ(rs.run.visits.size(), 4u);
+  ASSERT_EQ(rc.run.visits.size(), 4u);
+  EXPECT_EQ(rc.handovers, 0);
+  EXPECT_EQ(rc.collisions, 0);
+  const ClusterFlightOptions& k = SimOptions{}.control.clusters;
+  for (const Visit& v : rc.run.visits) {
+    EXPECT_LE(std::abs(WrapAngle(v.yaw - plan.viewpoints[v.viewpoint].yaw)),
+              k.visit_yaw_tolerance_deg * M_PI / 180 + 1e-9);
+  }
+  // No stop between the first and the last visit (the trajectory ends at rest at the last
+  // viewpoint, passed at about 0.6 m/s), and never above v_max.
+  for (const TrajectorySample& ts : rc.run.trajectory) {
+    if (ts.t > rc.run.visits.front().t && ts.t < rc.run.visits.back().t) {
+      EXPECT_GT(ts.v.norm(), 0.5) << ts.t;
+    }
+    EXPECT_LE(ts.v.norm(), 1.0) << ts.t;
+  }
+  EXPECT_EQ(rc.run.settings["sim"]["execution"], "clusters");
+  EXPECT_EQ(rs.run.settings["sim"]["execution"], "stop");
 }
 
 TEST(Mission, BadOptionsThrow) {

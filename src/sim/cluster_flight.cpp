@@ -1,0 +1,251 @@
+// Cluster flight: one timed trajectory through a cluster's viewpoints and on into the next
+// cluster, re-planned in motion when the UAV enters the next cluster, when the live map blocks
+// the path ahead or when progress stalls; viewpoints are visited in passing.
+#include <chrono>
+
+#include "sim/flight.h"
+
+namespace asip {
+namespace sim_internal {
+
+namespace {
+// A chunk holds at most this many viewpoints (the spline's size stays bounded) [1].
+constexpr size_t kMaxChunkViewpoints = 40;
+// After a re-plan for a blocked path, the next one waits this long [s].
+constexpr double kBlockedReplanGap = 1.0;
+// The end of the path counts as reached within this arc length, at rest below this speed.
+constexpr double kEndSlack = 0.02;  // [m]
+constexpr double kAtRest = 0.1;     // [m/s]
+// The yaw command leads the projection by this many physics steps of travel [1].
+constexpr double kYawLeadSteps = 1.0;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+// The time law cruises at this fraction of v_max, so that the MPC's solver tolerance keeps the
+// flown speed within v_max [-].
+constexpr double kCruiseFraction = 0.98;
+}  // namespace
+
+// The waypoints still ahead (plan path points and viewpoints, in order) and their trajectory.
+struct Flight::Chunk {
+  struct Point {
+    Vec3 p;
+    int viewpoint = -1;  // index of the viewpoint it is, -1 for a plan path point
+    double arc = -1.0;   // arc length on the path; -1: not on it
+  };
+  std::vector<Point> points;
+  size_t end = 0;    // viewpoints before this index are in `points` (or done)
+  int cluster = -1;  // cluster of the first pending viewpoint when planned
+  std::optional<TimedPath> path;
+  double blocked_replan_at = -std::numeric_limits<double>::infinity();
+};
+
+void Flight::ExtendChunk(const Route& route, size_t end, Chunk* c) const {
+  const std::vector<Viewpoint>& vps = *route.viewpoints;
+  // Through the end of the cluster after the one of the chunk's last viewpoint.
+  size_t to = c->end;
+  for (int clusters = 0; clusters < 2 && to < end; ++clusters) {
+    const int cluster = vps[to].cluster;
+    while (to < end && vps[to].cluster == cluster) ++to;
+  }
+  size_t pending = 0;
+  for (const Chunk::Point& q : c->points) pending += q.viewpoint >= 0 ? 1 : 0;
+  to = std::min(to, c->end + (kMaxChunkViewpoints > pending ? kMaxChunkViewpoints - pending : 1));
+  for (size_t i = c->end; i < to; ++i) {
+    const std::vector<Vec3>& leg = route.legs[i];
+    for (size_t k = 0; k + 1 < leg.size(); ++k) c->points.push_back({leg[k], -1, -1.0});
+    if (!skipped_[i]) c->points.push_back({vps[i].p, static_cast<int>(i), -1.0});
+  }
+  c->end = std::max(c->end, to);
+}
+
+bool Flight::PlanChunk(Chunk* c, bool in_motion) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Viewpoint>& vps = *route_vps_;
+  std::vector<Vec3> waypoints = {p_};
+  std::vector<int> index;  // per waypoint after the first, its entry in c->points
+  for (size_t k = 0; k < c->points.size(); ++k) {
+    Chunk::Point& q = c->points[k];
+    q.arc = -1.0;
+    // Plan path corners that the live map shows blocked are left out; viewpoints stay.
+    if (q.viewpoint < 0 && field_.Distance(q.p) < o_.uav.radius_m) continue;
+    waypoints.push_back(q.p);
+    index.push_back(static_cast<int>(k));
+  }
+  if (waypoints.size() < 2) return false;
+  std::vector<int> marked(index.size());
+  for (size_t k = 0; k < marked.size(); ++k) marked[k] = static_cast<int>(k + 1);
+  const ClusterPath cp = legs_.PlanCluster(waypoints, marked);
+  std::vector<YawAnchor> yaws;
+  std::vector<SpeedCap> caps;
+  const double capture = o_.control.clusters.capture_speed_max_m_s;
+  for (size_t k = 0; k < index.size(); ++k) {
+    Chunk::Point& q = c->points[index[k]];
+    q.arc = cp.viewpoint_arcs[k];
+    if (q.viewpoint < 0) continue;
+    yaws.push_back({q.arc, vps[q.viewpoint].yaw});
+    if (capture > 0) caps.push_back({q.arc, capture});
+  }
+  TimedPathOptions to;
+  to.lateral_accel_m_s2 = o_.control.clusters.lateral_accel_m_s2;
+  to.start_yaw_rad = yaw_;
+  if (in_motion && cp.points.size() >= 2) {
+    const Vec3 dir = (cp.points[1] - cp.points[0]).normalized();
+    to.start_speed_m_s = std::max(0.0, v_.dot(dir));
+  }
+  UavLimits law = o_.uav;
+  law.v_max_m_s *= kCruiseFraction;
+  c->path.emplace(cp.points, yaws, caps, law, to);
+  for (const Chunk::Point& q : c->points) {
+    if (q.viewpoint >= 0) {
+      c->cluster = vps[q.viewpoint].cluster;
+      break;
+    }
+  }
+  ++result_.cluster_plans;
+  if (in_motion) {
+    result_.replan_times_s.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return true;
+}
+
+bool Flight::SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable) {
+  bool any = false;
+  for (const Chunk::Point& q : c->points) {
+    if (q.viewpoint < 0 || static_cast<size_t>(q.viewpoint) == next) continue;
+    if (!AnyOccupiedWithin(maps_.hits(), q.p, o_.uav.radius_m)) continue;
+    skipped_[q.viewpoint] = true;
+    unreachable->push_back(
+        {(*route_vps_)[q.viewpoint].id,
+         fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
+                     o_.uav.radius_m)});
+    any = true;
+  }
+  if (any) {
+    std::vector<Chunk::Point> kept;
+    for (const Chunk::Point& q : c->points) {
+      if (q.viewpoint < 0 || !skipped_[q.viewpoint]) kept.push_back(q);
+    }
+    c->points = std::move(kept);
+  }
+  return any;
+}
+
+bool Flight::PathBlocked(const Chunk& c) const {
+  for (const Vec3& q : c.path->PointsAhead(o_.control.clusters.blocked_check_m)) {
+    if (field_.Distance(q) < o_.uav.radius_m) return true;
+  }
+  return false;
+}
+
+bool Flight::Visited(const Viewpoint& vp) const {
+  const ClusterFlightOptions& k = o_.control.clusters;
+  return (p_ - vp.p).norm() <= k.visit_tolerance_m &&
+         std::abs(WrapAngle(yaw_ - vp.yaw)) <= k.visit_yaw_tolerance_deg * kDegToRad;
+}
+
+size_t Flight::FlyClusters(const Route& route, size_t next, size_t end,
+                           std::vector<Unreachable>* unreachable) {
+  const std::vector<Viewpoint>& vps = *route.viewpoints;
+  route_vps_ = &vps;
+  skipped_.resize(vps.size(), false);
+  // Past `next` and the skipped viewpoints after it, each counted as done.
+  const auto advance = [&](bool past_next) {
+    do {
+      if (past_next) {
+        ++next;
+        if (o_.progress) o_.progress(next - progress_first_, progress_total_);
+      }
+      past_next = true;
+    } while (next < end && skipped_[next]);
+  };
+  if (skipped_[next]) advance(false);
+  if (next >= end || !TimeLimit().empty()) return next;
+  Chunk c;
+  c.end = next;
+  ExtendChunk(route, end, &c);
+  if (!PlanChunk(&c, v_.norm() > kAtRest)) return next;
+  double best = std::numeric_limits<double>::infinity(), last_progress = t_;
+  bool replanned = false;
+  int braking_run = 0;
+  // Drops what lies behind the UAV and re-plans from its state (position and velocity); the
+  // distance left is measured on the new path from here on (the time of the last progress
+  // stays, so that re-plans alone never put off giving up).
+  const auto replan = [&](bool extend) {
+    std::vector<Chunk::Point> ahead;
+    for (const Chunk::Point& q : c.points) {
+      if (q.viewpoint >= static_cast<int>(next) || (q.viewpoint < 0 && q.arc > c.path->progress()))
+        ahead.push_back(q);
+    }
+    c.points = std::move(ahead);
+    if (extend) ExtendChunk(route, end, &c);
+    if (!PlanChunk(&c, true)) return false;
+    best = c.path->Remaining(p_);
+    return true;
+  };
+  Vec3 a = Vec3::Zero();
+  for (;;) {
+    if (!TimeLimit().empty()) return next;
+    const Viewpoint& vp = vps[next];
+    if (step_ % ctrl_every_ == 0) {
+      if (AnyOccupiedWithin(maps_.hits(), vp.p, o_.uav.radius_m)) return next;
+      if (SkipInside(&c, next, unreachable) && !replan(false)) return next;
+      TimedPath& path = *c.path;
+      path.Advance(p_);
+      const double remaining = path.Remaining(p_);
+      if (remaining < best - o_.limits.progress_step_m) {
+        best = remaining;
+        last_progress = t_;
+        replanned = false;
+      }
+      if (t_ - last_progress > o_.limits.give_up_after_s) return next;
+      const bool stalled = !replanned && t_ - last_progress > o_.limits.replan_after_s;
+      const bool blocked = t_ - c.blocked_replan_at > kBlockedReplanGap && PathBlocked(c);
+      if (stalled || blocked || braking_run == kReplanAfterBrakes) {
+        ++(blocked ? result_.motion_replans : result_.replans);
+        if (blocked) c.blocked_replan_at = t_;
+        if (stalled) {
+          replanned = true;
+          mpc_.Reset();
+        }
+        if (!replan(false)) return next;
+      }
+      // Past the viewpoint without a visit, or at the path's end without one.
+      double arc = -1.0;
+      for (const Chunk::Point& q : c.points) {
+        if (q.viewpoint == static_cast<int>(next)) arc = q.arc;
+      }
+      const bool at_end = c.path->progress() >= c.path->length() - kEndSlack && v_.norm() < kAtRest;
+      if (arc < 0 || c.path->progress() > arc + o_.control.clusters.miss_margin_m || at_end) {
+        return next;
+      }
+      a = TrackReference(c.path->Reference(mpc_.options().horizon, mpc_.options().dt,
+                                           std::numeric_limits<double>::infinity()),
+                         last_progress, &braking_run);
+    }
+    if (adapter_ && step_ % view_every_ == 0) {
+      const ViewDecision d = adapter_->Update(maps_.obstacles(), maps_.map(), maps_.unexplained(),
+                                              CameraPose{p_, yaw_, 0.0}, vps, next);
+      if (d.adapted) return next;  // the adapted views need a stop-mode leg
+    }
+    const TimedPath& path = *c.path;
+    yaw_goal_ = path.YawAt(path.progress() + kYawLeadSteps * v_.norm() * phys_dt_);
+    Step(a, yaw_goal_);
+    if (!Visited(vp)) continue;
+    result_.run.visits.push_back({vp.id, t_, yaw_});
+    const int visited = static_cast<int>(next);
+    advance(true);
+    if (next >= end) return next;
+    std::vector<Chunk::Point> rest;  // the points after the visited viewpoint
+    bool after = false;
+    for (const Chunk::Point& q : c.points) {
+      if (after) rest.push_back(q);
+      after = after || q.viewpoint == visited;
+    }
+    if (!after) rest = c.points;
+    c.points = std::move(rest);
+    if (vps[next].cluster != c.cluster && !replan(true)) return next;
+  }
+}
+
+}  // namespace sim_internal
+}  // namespace asip

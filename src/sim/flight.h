@@ -1,0 +1,351 @@
+// The mission's flight state and its per-step work, shared by the two execution modes: stop
+// mode's legs (FlyLeg, here) and cluster flight (FlyClusters, in cluster_flight.cpp). Internal
+// to the simulator.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/leg_planner.h"
+#include "sim/live_maps.h"
+#include "sim/mission.h"
+#include "sim/path_follow.h"
+#include "sim/safety_guard.h"
+#include "sim/timed_path.h"
+
+namespace asip {
+namespace sim_internal {
+
+/// The plan as the mission flies it.
+struct Route {
+  const std::vector<Viewpoint>* viewpoints = nullptr;
+  /// Per viewpoint, the plan path's points after the previous viewpoint's, ending at it.
+  std::vector<std::vector<Vec3>> legs;
+};
+
+// Failed MPC solves in a row (braking, or kept previous inputs, which run out) after which
+// the leg is re-planned [1].
+constexpr int kReplanAfterBrakes = 5;
+// Direct tracking after this many failed solves in a row, with these gains [1/s^2, 1/s].
+constexpr int kTrackAfterBrakes = 10;
+constexpr double kTrackKp = 2.0, kTrackKd = 1.5;
+// No progress for this long past replan_after_s: the guard treats the MPC as stuck [s].
+constexpr double kStuckAfterReplan = 1.0;
+// The wall clock is read every this many physics steps [1].
+constexpr int kWallClockEvery = 500;
+
+// What one FlyTo keeps between control periods.
+struct LegState {
+  Vec3 goal;
+  double give_up_after_s;
+  PathFollower follow;
+  double best = std::numeric_limits<double>::infinity();  // least distance left so far [m]
+  double last_progress = 0.0;  // when the distance left last fell by progress_step_m [s]
+  bool replanned = false;      // re-planned since the last progress
+  int braking_run = 0;         // failed MPC solves in a row
+  double arrived_at = -1.0;    // when the UAV first came within the tolerance of goal [s]
+  bool dwell_over = false;     // max_dwell_s spent at the goal: the nominal yaw, then done
+  Vec3 a = Vec3::Zero();       // the acceleration applied until the next control period
+};
+
+// Everything that changes while flying, with the per-step work.
+class Flight {
+ public:
+  Flight(const Scene& truth, const SimOptions& o)
+      : truth_(truth),
+        o_(o),
+        solids_(truth),
+        maps_(truth, o),
+        field_(maps_.field()),
+        legs_(field_, o.uav, truth.wall_height, o.control.legs),
+        mpc_(o.uav, MpcOpts(o)),
+        wall_start_(std::chrono::steady_clock::now()) {
+    const SimControlOptions& c = o.control;
+    phys_dt_ = 1.0 / c.physics_hz;
+    ctrl_every_ = StepsPer(c.physics_hz, c.control_hz);
+    record_every_ = StepsPer(c.physics_hz, c.record_hz);
+    p_ = StartOf(truth);
+    if (o.view.adaptation != ViewAdaptation::kNominal) {
+      adapter_.emplace(truth, o.camera, o.cell_size_m, o.view);
+      view_every_ = StepsPer(c.physics_hz, o.view.planner.update_hz);
+    }
+    result_.min_clearance_m = std::numeric_limits<double>::infinity();
+    maps_.Start(p_, yaw_);
+    Record();
+  }
+
+  // Flies toward viewpoint vps[i] along `leg`; returns "" when reached, else the reason to
+  // skip. With view adaptation the yaw follows the view-angle planner, and the viewpoint is
+  // done once the planner is back at the nominal yaw (or after max_dwell_s there).
+  std::string FlyLeg(const std::vector<Viewpoint>& vps, size_t i, std::vector<Vec3> leg) {
+    const Viewpoint& vp = vps[i];
+    const std::string reason = FlyTo(vps, i, vp.p, std::move(leg), o_.limits.give_up_after_s);
+    if (!reason.empty()) return reason;
+    result_.run.visits.push_back({vp.id, t_, yaw_});
+    if (adapter_ && o_.view.adaptation == ViewAdaptation::kYawAndPosition) {
+      // Beyond the paper: step sideways or back, within max_offset_m, to see past the obstacle.
+      const std::optional<Vec3> q =
+          adapter_->ShiftedPosition(maps_.obstacles(), field_, vp, p_, o_.uav.radius_m);
+      if (q) {
+        ++result_.position_shifts;
+        FlyTo(vps, i, *q, {p_, *q}, o_.limits.replan_after_s);  // best effort: no visit, no skip
+      }
+    }
+    return "";
+  }
+
+  /// Flies viewpoints [next, end) of `route` as cluster trajectories (cluster_flight.cpp) until
+  /// one needs a stop-mode leg (FlyLeg): one passed without a visit, one whose view the
+  /// view-angle planner adapts, one without progress, or the time limit. Returns its index
+  /// (`end` when all are visited or skipped); skips go to *unreachable.
+  size_t FlyClusters(const Route& route, size_t next, size_t end,
+                     std::vector<Unreachable>* unreachable);
+
+  SimResult Finish() {
+    if (step_ % record_every_ != 0) Record();
+    if (adapter_) {
+      result_.view_decisions = adapter_->decisions();
+      result_.view_adapted = adapter_->adapted_decisions();
+      result_.view_decision_time_s = adapter_->decision_time_s();
+    }
+    result_.static_plans = legs_.static_plans();
+    result_.static_fallbacks = legs_.static_fallbacks();
+    if (!std::isfinite(result_.min_clearance_m)) result_.min_clearance_m = 0.0;
+    result_.sim_time_s = t_;
+    return std::move(result_);
+  }
+
+  const Vec3& position() const { return p_; }
+  const Vec3& velocity() const { return v_; }
+  void NoteHandover() { ++result_.handovers; }
+  /// The progress callback counts viewpoints from `first` out of `total`.
+  void SetProgressRange(size_t first, size_t total) {
+    progress_first_ = first;
+    progress_total_ = total;
+  }
+
+ private:
+  static MpcOptions MpcOpts(const SimOptions& o) {
+    MpcOptions m = o.control.mpc;
+    m.dt = 1.0 / o.control.control_hz;
+    m.map_resolution_m = o.map.resolution_m;
+    return m;
+  }
+
+  // Flies to `goal` along `leg` with viewpoint vps[i]'s yaw as the nominal one.
+  std::string FlyTo(const std::vector<Viewpoint>& vps, size_t i, const Vec3& goal,
+                    std::vector<Vec3> leg, double give_up_after_s) {
+    const Viewpoint& vp = vps[i];
+    yaw_goal_ = vp.yaw;
+    view_settled_ = true;
+    // Before planning a leg that cannot be flown.
+    if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
+    LegState s{goal, give_up_after_s, PathFollower(legs_.Plan(leg), o_.control.follow)};
+    s.last_progress = t_;
+    for (;;) {
+      if (const std::string stop = TimeLimit(); !stop.empty()) return stop;
+      if (step_ % ctrl_every_ == 0) {
+        if (const std::string skip = Control(&s); !skip.empty()) return skip;
+      }
+      SteerYaw(vps, i, s);
+      Step(s.a, yaw_goal_);
+      if (Arrived(vp, &s)) return "";
+    }
+  }
+
+  // The mission's time limit is reached: the reason, and the run marked timed out.
+  std::string MissionTimeOut() {
+    result_.timed_out = true;
+    return fmt::format("mission time limit of {:g} s reached", o_.limits.max_duration_s);
+  }
+
+  // "" while within the simulated and the computation time limits, else the reason to stop.
+  std::string TimeLimit() {
+    if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
+    const double wall_limit = o_.limits.max_wall_time_s;
+    if (wall_limit > 0 && step_ % kWallClockEvery == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() >
+            wall_limit) {
+      result_.timed_out = true;
+      return fmt::format("computation time limit of {:g} s reached", wall_limit);
+    }
+    return "";
+  }
+
+  // One control period: skips a goal inside an obstacle or without progress, re-plans a
+  // stalled leg, and sets s->a from the MPC (or direct tracking) through the guard.
+  std::string Control(LegState* s) {
+    if (AnyOccupiedWithin(maps_.hits(), s->goal, o_.uav.radius_m)) {
+      return fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
+                         o_.uav.radius_m);
+    }
+    s->follow.Advance(p_);
+    const double remaining = s->follow.Remaining(p_);
+    if (remaining < s->best - o_.limits.progress_step_m) {
+      s->best = remaining;
+      s->last_progress = t_;
+      s->replanned = false;
+    }
+    if (t_ - s->last_progress > s->give_up_after_s) return GiveUpReason(*s);
+    if ((!s->replanned && t_ - s->last_progress > o_.limits.replan_after_s) ||
+        s->braking_run == kReplanAfterBrakes) {
+      Replan(s);
+    }
+    s->a = ControlInput(s);
+    return "";
+  }
+
+  // Why a leg without progress for give_up_after_s is given up.
+  std::string GiveUpReason(const LegState& s) const {
+    if (s.arrived_at >= 0) {
+      return fmt::format("reached, but position and yaw were not held there together within {:g} s",
+                         s.give_up_after_s);
+    }
+    // Diagnose: a goal never seen free, behind occupied voxels near it, is inside one.
+    const bool hidden = maps_.map().State(s.goal) != VoxelState::kFree &&
+                        maps_.map().FirstOccupied(p_, s.goal).has_value() &&
+                        AnyOccupiedWithin(maps_.hits(), s.goal, o_.limits.inside_probe_m);
+    // ... and a goal that the live map's grid search cannot reach is closed off.
+    const bool closed_off = !hidden && !legs_.Connected(p_, s.goal);
+    return fmt::format("{}no progress for {:g} s",
+                       hidden       ? "inside an obstacle seen by the sensors: "
+                       : closed_off ? "no path on the live map (obstacles the sensors "
+                                      "found close it off): "
+                                    : "",
+                       s.give_up_after_s);
+  }
+
+  // The rest of the leg re-planned on the live map from where the UAV is, the MPC restarted.
+  void Replan(LegState* s) {
+    std::vector<Vec3> rest = {p_};
+    for (const Vec3& q : s->follow.PointsAhead()) rest.push_back(q);
+    s->follow = PathFollower(legs_.Plan(rest), o_.control.follow);
+    mpc_.Reset();
+    s->replanned = true;
+    ++result_.replans;
+  }
+
+  // The MPC's first input toward the follower's reference; direct tracking after a run of
+  // failed solves (a gap narrower than its margins); then the safety guard.
+  Vec3 ControlInput(LegState* s) {
+    s->follow.set_speed_cap(adapter_ && !view_settled_ ? o_.view.look_speed_m_s
+                                                       : std::numeric_limits<double>::infinity());
+    return TrackReference(s->follow.Reference(mpc_.options().horizon, mpc_.options().dt),
+                          s->last_progress, &s->braking_run);
+  }
+
+  // The MPC's first input toward `ref`, direct tracking after a run of failed solves, then the
+  // safety guard (which also brakes after no progress since `last_progress` for long).
+  Vec3 TrackReference(const std::vector<MpcState>& ref, double last_progress, int* braking_run) {
+    const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
+    ++result_.mpc_solves;
+    Vec3 a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
+    if (sol.status == MpcStatus::kBraking) ++result_.mpc_braking;
+    *braking_run = sol.status == MpcStatus::kSolved ? 0 : *braking_run + 1;
+    if (*braking_run >= kTrackAfterBrakes) {
+      // Track the reference directly; the guard below still keeps the radius.
+      const double a_max = o_.uav.a_max_m_s2;
+      a = (kTrackKp * (ref[1].p - p_) + kTrackKd * (ref[1].v - v_))
+              .cwiseMax(-a_max)
+              .cwiseMin(a_max);
+      ++result_.direct_tracking;
+    }
+    const bool stuck = t_ - last_progress > o_.limits.replan_after_s + kStuckAfterReplan;
+    const GuardDecision g =
+        GuardInput(field_, {p_, v_, ref[1].v, mpc_.options().dt}, a,
+                   sol.status == MpcStatus::kBraking || stuck, o_.uav, o_.map.resolution_m);
+    if (g.overridden) ++result_.guard_brakes;
+    return g.a;
+  }
+
+  // The yaw to turn toward: the view-angle planner's at its rate, the nominal one without it
+  // or once the dwell at the goal is over.
+  void SteerYaw(const std::vector<Viewpoint>& vps, size_t i, const LegState& s) {
+    if (adapter_ && s.dwell_over) {  // the adapted views had their time: back to nominal
+      yaw_goal_ = vps[i].yaw;
+      view_settled_ = true;
+    } else if (adapter_ && step_ % view_every_ == 0) {
+      const ViewDecision d = adapter_->Update(maps_.obstacles(), maps_.map(), maps_.unexplained(),
+                                              CameraPose{p_, yaw_, 0.0}, vps, i);
+      yaw_goal_ = d.yaw;
+      view_settled_ = !d.adapted;
+    } else if (!adapter_) {
+      yaw_goal_ = vps[i].yaw;
+    }
+  }
+
+  // Whether the UAV is at the goal with the view settled and the nominal yaw; notes the
+  // arrival and the end of the dwell there.
+  bool Arrived(const Viewpoint& vp, LegState* s) {
+    const bool there = (p_ - s->goal).norm() <= o_.control.reach_tolerance_m;
+    if (there && s->arrived_at < 0) s->arrived_at = t_;
+    s->dwell_over =
+        s->dwell_over || (there && adapter_ && t_ - s->arrived_at >= o_.view.max_dwell_s);
+    return there && view_settled_ &&
+           std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.control.yaw_tolerance_rad;
+  }
+
+  // Cluster flight (cluster_flight.cpp).
+  struct Chunk;
+  void ExtendChunk(const Route& route, size_t end, Chunk* c) const;
+  bool PlanChunk(Chunk* c, bool in_motion);
+  bool SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable);
+  bool PathBlocked(const Chunk& c) const;
+  bool Visited(const Viewpoint& vp) const;
+
+  // One physics step: the double integrator under `a`, the yaw rate limit toward yaw_goal,
+  // the true clearance and collisions, the sensors and maps, the trajectory record.
+  void Step(const Vec3& a, double yaw_goal) {
+    p_ += v_ * phys_dt_ + 0.5 * a * phys_dt_ * phys_dt_;
+    v_ += a * phys_dt_;
+    const double dyaw = WrapAngle(yaw_goal - yaw_);
+    const double max_step = o_.uav.yaw_rate_max_rad_s * phys_dt_;
+    yaw_ = WrapAngle(yaw_ + std::clamp(dyaw, -max_step, max_step));
+    ++step_;
+    t_ = step_ * phys_dt_;
+    const double c = TrueClearance(truth_, solids_, p_);
+    result_.min_clearance_m = std::min(result_.min_clearance_m, c);
+    const bool contact = c < o_.uav.radius_m;
+    if (contact && !in_contact_) ++result_.collisions;
+    in_contact_ = contact;
+    maps_.Update(step_, p_, yaw_);
+    if (step_ % record_every_ == 0) Record();
+  }
+
+  // A trajectory sample of the run.
+  void Record() { result_.run.trajectory.push_back({t_, p_, v_, yaw_}); }
+
+  const Scene& truth_;
+  const SimOptions& o_;
+  Solids solids_;
+  LiveMaps maps_;
+  const VoxelMapField& field_;  // maps_'s
+  LegPlanner legs_;
+  MpcController mpc_;
+  std::optional<ViewAdapter> adapter_;  // absent: nominal yaw
+  int view_every_ = 10;
+  double yaw_goal_ = 0.0;
+  bool view_settled_ = true;  // the last view decision kept the nominal yaw
+  std::chrono::steady_clock::time_point wall_start_;
+  double phys_dt_ = 0.02;
+  int ctrl_every_ = 5, record_every_ = 5;
+  int64_t step_ = 0;
+  double t_ = 0.0;
+  Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero();
+  double yaw_ = 0.0;
+  bool in_contact_ = false;
+  SimResult result_;
+  const std::vector<Viewpoint>* route_vps_ = nullptr;  // the viewpoints of cluster flight
+  std::vector<bool> skipped_;                          // per viewpoint, skipped in cluster flight
+  size_t progress_first_ = 0, progress_total_ = 0;
+};
+
+}  // namespace sim_internal
+}  // namespace asip
