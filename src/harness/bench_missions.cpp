@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "eval/run_metrics.h"
+#include "world/flight_time.h"
 #include "world/generator.h"
 
 namespace asip {
@@ -64,6 +65,9 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   s->hang = r.timed_out;
   s->sim_time_s = r.sim_time_s;
   s->v_max_m_s = so.uav.v_max_m_s;
+  FlightTimeOptions limit;
+  limit.mode = FlightMode::kFlyThrough;
+  s->limit_s = EstimateFlightTime(plan, so.uav, limit).total_s;
   s->handovers = r.handovers;
   s->motion_replans = r.motion_replans;
   s->replan_times_s = r.replan_times_s;

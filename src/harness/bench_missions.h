@@ -58,7 +58,10 @@ struct MissionSample {
   std::string error;         ///< the exception's message
   double wall_time_s = 0.0;  ///< plan + flight + evaluation [s]
   double sim_time_s = 0.0;
-  double v_max_m_s = 1.0;              ///< the UAV's speed limit [m/s]
+  double v_max_m_s = 1.0;  ///< the UAV's speed limit [m/s]
+  /// The plan's time-optimal fly-through under v_max, a_max and yaw_rate_max, viewpoints and
+  /// corners rounded within 0.1 m (EstimateFlightTime, kFlyThrough) [s].
+  double limit_s = 0.0;
   int handovers = 0;                   ///< viewpoints flown to as stop-mode legs in cluster flight
   int motion_replans = 0;              ///< cluster paths re-planned in motion for a blocked path
   std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]

@@ -25,13 +25,14 @@ double Median(std::vector<double> v) {
 // One row of the table: the means over the config's missions flown in one mode.
 void PrintRow(int config, ExecutionMode mode, const std::vector<const MissionSample*>& samples,
               std::ostream& out) {
-  std::vector<double> dur, speed, ratio, cov, occ;
+  std::vector<double> dur, speed, ratio, cov, occ, limit;
   double clr = 1e9, wall = 0.0, sim = 0.0;
   int col = 0, skipped = 0, handovers = 0, flown = 0;
   for (const MissionSample* s : samples) {
     if (s->crashed) continue;
     ++flown;
     dur.push_back(s->duration_s);
+    if (s->limit_s > 0) limit.push_back(s->duration_s / s->limit_s);
     const double v = s->duration_s > 0 ? s->length_m / s->duration_s : 0.0;
     speed.push_back(v);
     ratio.push_back(v / s->v_max_m_s);
@@ -48,10 +49,12 @@ void PrintRow(int config, ExecutionMode mode, const std::vector<const MissionSam
     return fmt::format("{:.2f}", scale * MeanStd(v).first);
   };
   out << fmt::format(
-      "{:>6} {:>9} {:>8} {:>10} {:>8} {:>7} {:>9} {:>9} {:>9} {:>7} {:>10} {:>9} {:>9} {:>6}\n",
-      config, ToString(mode), flown, mean(dur, 1), mean(speed, 1), mean(ratio, 1), mean(cov, 100),
-      occ.empty() ? "-" : mean(occ, 100), handovers, skipped, col, flown ? clr : 0.0,
-      fmt::format("{:.1f}", wall), wall > 0 ? fmt::format("{:.1f}", sim / wall) : "-");
+      "{:>6} {:>9} {:>8} {:>10} {:>8} {:>7} {:>8} {:>9} {:>9} {:>9} {:>7} {:>10} {:>9} {:>9} "
+      "{:>6}\n",
+      config, ToString(mode), flown, mean(dur, 1), mean(speed, 1), mean(ratio, 1),
+      limit.empty() ? "-" : mean(limit, 1), mean(cov, 100), occ.empty() ? "-" : mean(occ, 100),
+      handovers, skipped, col, flown ? clr : 0.0, fmt::format("{:.1f}", wall),
+      wall > 0 ? fmt::format("{:.1f}", sim / wall) : "-");
 }
 
 }  // namespace
@@ -71,9 +74,10 @@ void PrintExecutionComparison(const MissionBenchReport& report, std::ostream& ou
     replan_times.insert(replan_times.end(), s.replan_times_s.begin(), s.replan_times_s.end());
   }
   out << fmt::format(
-      "{:>6} {:>9} {:>8} {:>10} {:>8} {:>7} {:>9} {:>9} {:>9} {:>7} {:>10} {:>9} {:>9} {:>6}\n",
-      "config", "execution", "missions", "duration s", "speed", "/v_max", "coverage%", "occluded%",
-      "handovers", "skipped", "collisions", "min clr m", "wall s", "rtf");
+      "{:>6} {:>9} {:>8} {:>10} {:>8} {:>7} {:>8} {:>9} {:>9} {:>9} {:>7} {:>10} {:>9} {:>9} "
+      "{:>6}\n",
+      "config", "execution", "missions", "duration s", "speed", "/v_max", "/limit", "coverage%",
+      "occluded%", "handovers", "skipped", "collisions", "min clr m", "wall s", "rtf");
   for (const auto& [config, by_mode] : rows) {
     for (ExecutionMode mode : modes) {
       const auto it = by_mode.find(mode);

@@ -22,6 +22,7 @@ nlohmann::ordered_json SampleJson(const MissionSample& s) {
   j["execution"] = ToString(s.execution);
   j["handovers"] = s.handovers;
   j["motion_replans"] = s.motion_replans;
+  j["limit_s"] = s.limit_s;
   j["noise_std_m"] = s.noise_std_m;
   j["first_viewpoint"] = s.first_viewpoint;
   j["viewpoints_flown"] = s.viewpoints_flown;
@@ -130,6 +131,9 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
   settings["window_viewpoints"] = o.window_viewpoints;
   settings["mission_wall_limit_s"] = o.mission_wall_limit_s;
   settings["sim"] = SimOptionsToJson(o.sim);
+  nlohmann::ordered_json modes = nlohmann::ordered_json::array();
+  for (ExecutionMode m : o.executions) modes.push_back(ToString(m));
+  settings["executions"] = modes;
   j["settings"] = settings;
   j["missions"] = report.samples.size();
   j["collisions"] = report.collisions;

@@ -1,0 +1,66 @@
+// The side-by-side comparison of execution modes: the mission list pairs every scene with each
+// mode, and the table's ratios and coverage drop are those of hand-made samples.
+#include "harness/execution_report.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+namespace asip {
+namespace {
+
+TEST(MissionList, EveryScenePairedWithEachMode) {
+  MissionBenchOptions o;
+  o.configs = {3};
+  o.instances = 2;
+  o.executions = {ExecutionMode::kStop, ExecutionMode::kClusters};
+  const std::vector<MissionSample> list = PlanMissionList(o);
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[0].scene_seed, list[1].scene_seed);
+  EXPECT_EQ(list[0].execution, ExecutionMode::kStop);
+  EXPECT_EQ(list[1].execution, ExecutionMode::kClusters);
+  EXPECT_EQ(list[2].scene_seed, o.seed + 1);
+  EXPECT_EQ(list[3].index, 3);
+}
+
+MissionSample Sample(uint64_t seed, ExecutionMode mode, double duration, double coverage) {
+  MissionSample s;
+  s.config = 2;
+  s.scene_seed = seed;
+  s.execution = mode;
+  s.duration_s = duration;
+  s.length_m = 0.5 * duration;  // 0.5 m/s
+  s.limit_s = 50.0;
+  s.coverage = coverage;
+  s.min_clearance_m = 0.4;
+  s.wall_time_s = 10.0;
+  s.sim_time_s = duration;
+  return s;
+}
+
+TEST(ExecutionComparison, RatiosAndCoverageDropByHand) {
+  MissionBenchReport r;
+  r.samples = {
+      Sample(1, ExecutionMode::kStop, 100, 0.99), Sample(1, ExecutionMode::kClusters, 70, 0.985),
+      Sample(2, ExecutionMode::kStop, 200, 0.98), Sample(2, ExecutionMode::kClusters, 180, 0.981)};
+  r.samples[1].replan_times_s = {0.010, 0.030};
+  r.samples[3].replan_times_s = {0.020};
+  std::ostringstream out;
+  PrintExecutionComparison(r, out);
+  const std::string text = out.str();
+  // Ratios 0.7 and 0.9: mean 0.8, population std 0.1; coverage drop 0.5 points on seed 1.
+  EXPECT_NE(text.find("config 2: duration clusters / stop = 0.800 +- 0.100 (max 0.900) over 2 "
+                      "scenes, largest coverage drop 0.50 points"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("plans made in motion: 3, median computation time 20.0 ms"),
+            std::string::npos)
+      << text;
+  // The clusters row: mean duration 125 s, speed 0.5 m/s, 2.5 x the 50 s limit.
+  EXPECT_NE(text.find("clusters        2     125.00     0.50    0.50     2.50"), std::string::npos)
+      << text;
+}
+
+}  // namespace
+}  // namespace asip
