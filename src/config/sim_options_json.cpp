@@ -161,6 +161,7 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
       }
     }
     Read(j, "", "waypoint_tolerance_m", 0.0, 10.0, &c.legs.waypoint_tolerance_m);
+    Read(j, "", "cluster_sample_s", 1e-3, 10.0, &c.legs.cluster_sample_s);
     Read(j, "", "visit_tolerance_m", 1e-3, 10.0, &c.clusters.visit_tolerance_m);
     Read(j, "", "visit_yaw_tolerance_deg", 1e-3, 180.0, &c.clusters.visit_yaw_tolerance_deg);
     Read(j, "", "capture_speed_max_m_s", 0.0, 100.0, &c.clusters.capture_speed_max_m_s);

@@ -36,6 +36,14 @@ struct Flight::Chunk {
   int cluster = -1;  // cluster of the first pending viewpoint when planned
   std::optional<TimedPath> path;
   double blocked_replan_at = -std::numeric_limits<double>::infinity();
+  // Progress: the least distance left on the path, when it last fell by progress_step_m, and
+  // whether the path was re-planned for a stall since (the time of the last progress stays
+  // through re-plans, so that re-plans alone never put off giving up).
+  double best = std::numeric_limits<double>::infinity();
+  double last_progress = 0.0;
+  bool replanned = false;
+  int braking_run = 0;    // failed MPC solves in a row
+  Vec3 a = Vec3::Zero();  // the acceleration applied until the next control period
 };
 
 void Flight::ExtendChunk(const Route& route, size_t end, Chunk* c) const {
@@ -143,85 +151,92 @@ bool Flight::Visited(const Viewpoint& vp) const {
          std::abs(WrapAngle(yaw_ - vp.yaw)) <= k.visit_yaw_tolerance_deg * kDegToRad;
 }
 
+size_t Flight::PastDone(size_t next, size_t end, bool past_next) {
+  do {
+    if (past_next) {
+      ++next;
+      if (o_.progress) o_.progress(next - progress_first_, progress_total_);
+    }
+    past_next = true;
+  } while (next < end && skipped_[next]);
+  return next;
+}
+
+bool Flight::ReplanChunk(const Route& route, size_t next, size_t end, bool extend, Chunk* c) {
+  std::vector<Chunk::Point> ahead;
+  for (const Chunk::Point& q : c->points) {
+    if (q.viewpoint >= static_cast<int>(next) || (q.viewpoint < 0 && q.arc > c->path->progress()))
+      ahead.push_back(q);
+  }
+  c->points = std::move(ahead);
+  if (extend) ExtendChunk(route, end, c);
+  if (!PlanChunk(c, true)) return false;
+  c->best = c->path->Remaining(p_);
+  return true;
+}
+
+bool Flight::ClusterControl(const Route& route, size_t next, size_t end, Chunk* c,
+                            std::vector<Unreachable>* unreachable) {
+  if (AnyOccupiedWithin(maps_.hits(), (*route.viewpoints)[next].p, o_.uav.radius_m)) return false;
+  if (SkipInside(c, next, unreachable) && !ReplanChunk(route, next, end, false, c)) return false;
+  c->path->Advance(p_);
+  const double remaining = c->path->Remaining(p_);
+  if (remaining < c->best - o_.limits.progress_step_m) {
+    c->best = remaining;
+    c->last_progress = t_;
+    c->replanned = false;
+  }
+  if (t_ - c->last_progress > o_.limits.give_up_after_s) return false;
+  const bool stalled = !c->replanned && t_ - c->last_progress > o_.limits.replan_after_s;
+  const bool blocked = t_ - c->blocked_replan_at > kBlockedReplanGap && PathBlocked(*c);
+  if (stalled || blocked || c->braking_run == kReplanAfterBrakes) {
+    ++(blocked ? result_.motion_replans : result_.replans);
+    if (blocked) c->blocked_replan_at = t_;
+    if (stalled) {
+      c->replanned = true;
+      mpc_.Reset();
+    }
+    if (!ReplanChunk(route, next, end, false, c)) return false;
+  }
+  // Past the viewpoint without a visit, or at the path's end without one.
+  double arc = -1.0;
+  for (const Chunk::Point& q : c->points) {
+    if (q.viewpoint == static_cast<int>(next)) arc = q.arc;
+  }
+  const TimedPath& path = *c->path;
+  const bool at_end = path.progress() >= path.length() - kEndSlack && v_.norm() < kAtRest;
+  if (arc < 0 || path.progress() > arc + o_.control.clusters.miss_margin_m || at_end) return false;
+  c->a = TrackReference(path.Reference(mpc_.options().horizon, mpc_.options().dt,
+                                       std::numeric_limits<double>::infinity()),
+                        c->last_progress, &c->braking_run);
+  return true;
+}
+
+void Flight::DropThrough(int visited, Chunk* c) const {
+  std::vector<Chunk::Point> rest;
+  bool after = false;
+  for (const Chunk::Point& q : c->points) {
+    if (after) rest.push_back(q);
+    after = after || q.viewpoint == visited;
+  }
+  if (after) c->points = std::move(rest);
+}
+
 size_t Flight::FlyClusters(const Route& route, size_t next, size_t end,
                            std::vector<Unreachable>* unreachable) {
   const std::vector<Viewpoint>& vps = *route.viewpoints;
   route_vps_ = &vps;
   skipped_.resize(vps.size(), false);
-  // Past `next` and the skipped viewpoints after it, each counted as done.
-  const auto advance = [&](bool past_next) {
-    do {
-      if (past_next) {
-        ++next;
-        if (o_.progress) o_.progress(next - progress_first_, progress_total_);
-      }
-      past_next = true;
-    } while (next < end && skipped_[next]);
-  };
-  if (skipped_[next]) advance(false);
+  if (skipped_[next]) next = PastDone(next, end, false);
   if (next >= end || !TimeLimit().empty()) return next;
   Chunk c;
   c.end = next;
+  c.last_progress = t_;
   ExtendChunk(route, end, &c);
   if (!PlanChunk(&c, v_.norm() > kAtRest)) return next;
-  double best = std::numeric_limits<double>::infinity(), last_progress = t_;
-  bool replanned = false;
-  int braking_run = 0;
-  // Drops what lies behind the UAV and re-plans from its state (position and velocity); the
-  // distance left is measured on the new path from here on (the time of the last progress
-  // stays, so that re-plans alone never put off giving up).
-  const auto replan = [&](bool extend) {
-    std::vector<Chunk::Point> ahead;
-    for (const Chunk::Point& q : c.points) {
-      if (q.viewpoint >= static_cast<int>(next) || (q.viewpoint < 0 && q.arc > c.path->progress()))
-        ahead.push_back(q);
-    }
-    c.points = std::move(ahead);
-    if (extend) ExtendChunk(route, end, &c);
-    if (!PlanChunk(&c, true)) return false;
-    best = c.path->Remaining(p_);
-    return true;
-  };
-  Vec3 a = Vec3::Zero();
   for (;;) {
     if (!TimeLimit().empty()) return next;
-    const Viewpoint& vp = vps[next];
-    if (step_ % ctrl_every_ == 0) {
-      if (AnyOccupiedWithin(maps_.hits(), vp.p, o_.uav.radius_m)) return next;
-      if (SkipInside(&c, next, unreachable) && !replan(false)) return next;
-      TimedPath& path = *c.path;
-      path.Advance(p_);
-      const double remaining = path.Remaining(p_);
-      if (remaining < best - o_.limits.progress_step_m) {
-        best = remaining;
-        last_progress = t_;
-        replanned = false;
-      }
-      if (t_ - last_progress > o_.limits.give_up_after_s) return next;
-      const bool stalled = !replanned && t_ - last_progress > o_.limits.replan_after_s;
-      const bool blocked = t_ - c.blocked_replan_at > kBlockedReplanGap && PathBlocked(c);
-      if (stalled || blocked || braking_run == kReplanAfterBrakes) {
-        ++(blocked ? result_.motion_replans : result_.replans);
-        if (blocked) c.blocked_replan_at = t_;
-        if (stalled) {
-          replanned = true;
-          mpc_.Reset();
-        }
-        if (!replan(false)) return next;
-      }
-      // Past the viewpoint without a visit, or at the path's end without one.
-      double arc = -1.0;
-      for (const Chunk::Point& q : c.points) {
-        if (q.viewpoint == static_cast<int>(next)) arc = q.arc;
-      }
-      const bool at_end = c.path->progress() >= c.path->length() - kEndSlack && v_.norm() < kAtRest;
-      if (arc < 0 || c.path->progress() > arc + o_.control.clusters.miss_margin_m || at_end) {
-        return next;
-      }
-      a = TrackReference(c.path->Reference(mpc_.options().horizon, mpc_.options().dt,
-                                           std::numeric_limits<double>::infinity()),
-                         last_progress, &braking_run);
-    }
+    if (step_ % ctrl_every_ == 0 && !ClusterControl(route, next, end, &c, unreachable)) return next;
     if (adapter_ && step_ % view_every_ == 0) {
       const ViewDecision d = adapter_->Update(maps_.obstacles(), maps_.map(), maps_.unexplained(),
                                               CameraPose{p_, yaw_, 0.0}, vps, next);
@@ -229,21 +244,15 @@ size_t Flight::FlyClusters(const Route& route, size_t next, size_t end,
     }
     const TimedPath& path = *c.path;
     yaw_goal_ = path.YawAt(path.progress() + kYawLeadSteps * v_.norm() * phys_dt_);
-    Step(a, yaw_goal_);
+    Step(c.a, yaw_goal_);
+    const Viewpoint& vp = vps[next];
     if (!Visited(vp)) continue;
     result_.run.visits.push_back({vp.id, t_, yaw_});
     const int visited = static_cast<int>(next);
-    advance(true);
+    next = PastDone(next, end, true);
     if (next >= end) return next;
-    std::vector<Chunk::Point> rest;  // the points after the visited viewpoint
-    bool after = false;
-    for (const Chunk::Point& q : c.points) {
-      if (after) rest.push_back(q);
-      after = after || q.viewpoint == visited;
-    }
-    if (!after) rest = c.points;
-    c.points = std::move(rest);
-    if (vps[next].cluster != c.cluster && !replan(true)) return next;
+    DropThrough(visited, &c);
+    if (vps[next].cluster != c.cluster && !ReplanChunk(route, next, end, true, &c)) return next;
   }
 }
 

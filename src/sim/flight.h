@@ -299,6 +299,16 @@ class Flight {
   bool SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable);
   bool PathBlocked(const Chunk& c) const;
   bool Visited(const Viewpoint& vp) const;
+  // Past `next` (when past_next) and the skipped viewpoints after it, each counted as done.
+  size_t PastDone(size_t next, size_t end, bool past_next);
+  // Drops what lies behind the UAV and re-plans from its position and velocity.
+  bool ReplanChunk(const Route& route, size_t next, size_t end, bool extend, Chunk* c);
+  // One control period of cluster flight: skips, progress, re-plans, the MPC's input into
+  // c->a; false when viewpoint `next` needs a stop-mode leg.
+  bool ClusterControl(const Route& route, size_t next, size_t end, Chunk* c,
+                      std::vector<Unreachable>* unreachable);
+  // Drops the points up to and including viewpoint `visited`.
+  void DropThrough(int visited, Chunk* c) const;
 
   // One physics step: the double integrator under `a`, the yaw rate limit toward yaw_goal,
   // the true clearance and collisions, the sensors and maps, the trajectory record.

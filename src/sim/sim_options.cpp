@@ -53,9 +53,10 @@ void ValidateSimOptions(const SimOptions& o) {
   const ClusterFlightOptions& k = c.clusters;
   if (!(k.visit_tolerance_m > 0) || !(k.visit_yaw_tolerance_deg > 0) ||
       !(k.capture_speed_max_m_s >= 0) || !(k.lateral_accel_m_s2 > 0) || !(k.blocked_check_m >= 0) ||
-      !(k.miss_margin_m > 0) || !(c.legs.waypoint_tolerance_m >= 0)) {
+      !(k.miss_margin_m > 0) || !(c.legs.waypoint_tolerance_m >= 0) || !(c.legs.cluster_sample_s > 0)) {
     throw std::invalid_argument(
-        "simulate: visit tolerances, lateral acceleration and miss margin must be positive, "
+        "simulate: visit tolerances, lateral acceleration, miss margin and cluster sampling must "
+        "be positive, "
         "capture speed, blocked check and waypoint tolerance not negative");
   }
   if (s.lidar_horizontal_beams <= 0 || s.lidar_vertical_beams <= 0) {
@@ -108,6 +109,7 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["static_sample_s"] = c.legs.static_sample_s;
   j["execution"] = ToString(c.execution);
   j["waypoint_tolerance_m"] = c.legs.waypoint_tolerance_m;
+  j["cluster_sample_s"] = c.legs.cluster_sample_s;
   j["visit_tolerance_m"] = c.clusters.visit_tolerance_m;
   j["visit_yaw_tolerance_deg"] = c.clusters.visit_yaw_tolerance_deg;
   j["capture_speed_max_m_s"] = c.clusters.capture_speed_max_m_s;

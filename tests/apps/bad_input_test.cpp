@@ -338,6 +338,12 @@ std::vector<BadInput> Catalogue() {
        "{out}: is a directory, cannot write a file there");
   flag("FlagInstancesOutOfRange", "bench global --instances 0",
        "--instances: Value 0 not in range 1 to 1000 (see asip --help)");
+  flag("FlagExecutionUnknown", "bench missions --execution stop,fly",
+       "--execution: 'stop,fly' is not a list of distinct modes stop, clusters (e.g. "
+       "stop,clusters)");
+  flag("FlagExecutionRepeated", "bench missions --execution clusters,clusters",
+       "--execution: 'clusters,clusters' is not a list of distinct modes stop, clusters (e.g. "
+       "stop,clusters)");
   flag("FlagWallHeightNegative", "import {in}/map.yaml --wall-height -1 --out {out}/scene.json",
        "--wall-height: -1 must be positive", {{"map.yaml", kYaml}, {"map.pgm", kPgm}});
   flag("FlagMinPassageNegative", "import {in}/map.yaml --min-passage -0.5 --out {out}/scene.json",
