@@ -53,7 +53,8 @@ void ValidateSimOptions(const SimOptions& o) {
   const ClusterFlightOptions& k = c.clusters;
   if (!(k.visit_tolerance_m > 0) || !(k.visit_yaw_tolerance_deg > 0) ||
       !(k.capture_speed_max_m_s >= 0) || !(k.lateral_accel_m_s2 > 0) || !(k.blocked_check_m >= 0) ||
-      !(k.miss_margin_m > 0) || !(c.legs.waypoint_tolerance_m >= 0) || !(c.legs.cluster_sample_s > 0)) {
+      !(k.miss_margin_m > 0) || !(c.legs.waypoint_tolerance_m >= 0) ||
+      !(c.legs.cluster_sample_s > 0)) {
     throw std::invalid_argument(
         "simulate: visit tolerances, lateral acceleration, miss margin and cluster sampling must "
         "be positive, "
