@@ -53,8 +53,8 @@ void PrintRow(int config, ExecutionMode mode, const std::vector<const MissionSam
       "{:>6}\n",
       config, ToString(mode), flown, mean(dur, 1), mean(speed, 1), mean(ratio, 1),
       limit.empty() ? "-" : mean(limit, 1), mean(cov, 100), occ.empty() ? "-" : mean(occ, 100),
-      handovers, skipped, col, flown ? clr : 0.0, fmt::format("{:.1f}", wall),
-      wall > 0 ? fmt::format("{:.1f}", sim / wall) : "-");
+      handovers, skipped, col, fmt::format("{:.3f}", flown ? clr : 0.0),
+      fmt::format("{:.1f}", wall), wall > 0 ? fmt::format("{:.1f}", sim / wall) : "-");
 }
 
 }  // namespace

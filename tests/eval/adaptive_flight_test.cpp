@@ -44,9 +44,12 @@ struct Flown {
   SimResult r;
 };
 
+// Stop mode: the case relies on its yaw turning at full rate at the start of each leg (cluster
+// flight turns the nominal yaw over the whole leg, which sweeps part of the shadow by itself).
 Flown Fly(const Case& c, ViewAdaptation mode) {
   SimOptions o;
   o.view.adaptation = mode;
+  o.control.execution = ExecutionMode::kStop;
   Flown f;
   f.r = RunMission(c.truth, c.plan, o);
   f.m = FillRunMetrics(c.truth, &f.r);

@@ -60,6 +60,7 @@ TEST(ExecutionComparison, RatiosAndCoverageDropByHand) {
   // The clusters row: mean duration 125 s, speed 0.5 m/s, 2.5 x the 50 s limit.
   EXPECT_NE(text.find("clusters        2     125.00     0.50    0.50     2.50"), std::string::npos)
       << text;
+  EXPECT_NE(text.find(" 0.400 "), std::string::npos) << text;  // the least clearance, to the mm
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ TEST(FlightTimeVsSimulator, DemoPlanStopModeEstimateIsWithinTenPercent) {
   Scene scene = GenerateScene(g);
   scene.obstacles.clear();  // no hidden obstacles: the flight follows the plan
   const Plan plan = PlanScene(scene, "asip", GlobalPlanOptions{});
-  const SimOptions sim;
+  SimOptions sim;
+  sim.control.execution = ExecutionMode::kStop;  // the estimate of stop mode
   const SimResult r = RunMission(scene, plan, sim);
   ASSERT_TRUE(r.unreachable.empty()) << r.unreachable.front().reason;
   ASSERT_FALSE(r.timed_out);
