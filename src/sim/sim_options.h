@@ -71,7 +71,7 @@ struct SimControlOptions {
   LegPlannerOptions legs;          ///< guide paths and their B-splines (ViGO-style)
   MpcOptions mpc;                  ///< the tracking MPC (its dt is set from control_hz)
   FollowOptions follow;            ///< the reference along the path
-  ExecutionMode execution = ExecutionMode::kClusters;  ///< stop at every viewpoint, or fly clusters
+  ExecutionMode execution = ExecutionMode::kStop;  ///< stop at every viewpoint, or fly clusters
   ClusterFlightOptions clusters;                       ///< cluster flight
 };
 

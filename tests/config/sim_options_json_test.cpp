@@ -57,7 +57,7 @@ SimOptions Modified() {
   o.control.mpc.position_weight = 2, o.control.mpc.velocity_weight = 0.5,
   o.control.mpc.input_weight = 0.2;
   o.control.follow.v_ref = 0.8, o.control.follow.a_ref = 0.5;
-  o.control.execution = ExecutionMode::kStop, o.control.legs.waypoint_tolerance_m = 0.15;
+  o.control.execution = ExecutionMode::kClusters, o.control.legs.waypoint_tolerance_m = 0.15;
   o.control.legs.cluster_sample_s = 0.04;
   ClusterFlightOptions& k = o.control.clusters;
   k.visit_tolerance_m = 0.25, k.visit_yaw_tolerance_deg = 4, k.capture_speed_max_m_s = 0.5;

@@ -135,7 +135,9 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
   EXPECT_NE(r.unreachable[0].reason.find("inside an obstacle"), std::string::npos)
       << r.unreachable[0].reason;
   EXPECT_EQ(r.run.visits.size(), 2u);
-  const SimResult clusters = RunMission(s, plan);  // cluster flight keeps off the box too
+  SimOptions fly;
+  fly.control.execution = ExecutionMode::kClusters;
+  const SimResult clusters = RunMission(s, plan, fly);  // cluster flight keeps off the box too
   EXPECT_EQ(clusters.collisions, 0);
   EXPECT_GE(clusters.min_clearance_m, 0.3);
   EXPECT_EQ(clusters.run.visits.size() + clusters.unreachable.size(), 3u);
@@ -183,7 +185,9 @@ TEST(Mission, ClustersFlyThroughViewpointsWithoutStopping) {
   SimOptions stop;
   stop.control.execution = ExecutionMode::kStop;
   const SimResult rs = RunMission(s, plan, stop);
-  const SimResult rc = RunMission(s, plan);  // clusters by default
+  SimOptions clusters;
+  clusters.control.execution = ExecutionMode::kClusters;
+  const SimResult rc = RunMission(s, plan, clusters);
   ASSERT_EQ(rs.run.visits.size(), 4u);
   ASSERT_EQ(rc.run.visits.size(), 4u);
   EXPECT_EQ(rc.handovers, 0);
