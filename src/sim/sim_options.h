@@ -72,7 +72,7 @@ struct SimControlOptions {
   MpcOptions mpc;                  ///< the tracking MPC (its dt is set from control_hz)
   FollowOptions follow;            ///< the reference along the path
   ExecutionMode execution = ExecutionMode::kStop;  ///< stop at every viewpoint, or fly clusters
-  ClusterFlightOptions clusters;                       ///< cluster flight
+  ClusterFlightOptions clusters;                   ///< cluster flight
 };
 
 /// When the mission re-plans a leg, skips a viewpoint or stops, and which viewpoints it flies.
