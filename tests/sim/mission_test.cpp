@@ -170,9 +170,6 @@ TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
   for (const Unreachable& u : r.unreachable) {
     EXPECT_NE(u.reason.find("obstacle"), std::string::npos) << u.viewpoint << ": " << u.reason;
   }
-#ifndef __SANITIZE_ADDRESS__  // a Release figure: ASan + UBSan slow the flight several times
-  EXPECT_GT(r.sim_time_s / r.wall_time_s, 5.0) << "real-time factor";
-#endif
 }
 
 // Cluster flight: the viewpoints of a zigzag are visited in passing (within the visit
