@@ -53,15 +53,17 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
 #   world     scenes, plans, runs, free-space grids, the scene generator
 #   formats   file formats: scene / plan / run JSON, DXF, ROS maps, CSV and QGroundControl export
 #   sensing   LiDAR, depth camera, voxel maps, visibility
+#   imaging   the inspection camera's frames: pinhole model, rendering, frame images
 #   global    the global planners (ASIP, flat, fc-style, hcpp-style) and the TSP solver
 #   local     B-spline static planner, MPC, view-angle planner
 #   sim       the closed-loop simulator
 #   eval      the evaluator: coverage, run metrics, their JSON and text
+#   inspect   the inspection product: crack detection, lifting to 3D, fusion, scoring
 #   config    plan and simulator option files
 #   render    figures (SVG, PNG), the 3D viewer page, the coverage mesh (PLY)
 #   harness   benchmarks: bench global / missions / occlusion / soak / tsp and their reports
 #   apps      the command-line program (apps/asip)
-set(ASIP_LAYERS common geometry world formats sensing global local sim eval config render harness)
+set(ASIP_LAYERS common geometry world formats sensing imaging global local sim eval inspect config render harness)
 
 # A layer's library is built when a program built needs it (EXCLUDE_FROM_ALL): a build of the
 # unit tests alone compiles only the layers they link.
@@ -79,13 +81,15 @@ asip_layer(world asip_geometry nlohmann_json::nlohmann_json)
 asip_layer(formats asip_world asip_common ${OpenCV_LIBS} yaml-cpp PkgConfig::GEOGRAPHICLIB
            PkgConfig::DXFLIB)
 asip_layer(sensing asip_world PkgConfig::OCTOMAP)
+asip_layer(imaging asip_sensing ${OpenCV_LIBS})
 asip_layer(global asip_sensing)
 asip_layer(local asip_sensing)
 asip_layer(sim asip_local)
 asip_layer(eval asip_sim asip_formats)
+asip_layer(inspect asip_eval asip_imaging ${OpenCV_LIBS})
 asip_layer(config asip_global asip_sim asip_formats)
 asip_layer(render asip_eval asip_formats PkgConfig::CAIRO)
-asip_layer(harness asip_eval asip_global asip_render asip_config)
+asip_layer(harness asip_eval asip_global asip_render asip_config asip_inspect)
 
 option(ASIP_BUILD_APP "Build the asip program (the CLI tests need it)" ON)
 

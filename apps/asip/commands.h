@@ -24,6 +24,8 @@ void AddImport(CLI::App& app);
 void AddImportBag(CLI::App& app);
 void AddExport(CLI::App& app);
 void AddSimulate(CLI::App& app);
+void AddInspect(CLI::App& app);
+void AddDetect(CLI::App& app);
 /// `bench missions` and `bench soak`, on the `bench` subcommand that AddBench made.
 void AddBenchMissions(CLI::App& bench);
 

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   asip::cli::AddPlan(app);
   asip::cli::AddEvaluate(app);
   asip::cli::AddSimulate(app);
+  asip::cli::AddInspect(app);
+  asip::cli::AddDetect(app);
   asip::cli::AddRender(app);
   asip::cli::AddImport(app);
   asip::cli::AddImportBag(app);

@@ -17,6 +17,24 @@ Polyline2 ReadPoints(const Json& v, const std::string& path) {
   return pts;
 }
 
+std::vector<Crack> ReadDefects(const Json& v) {
+  RequireArray(v, "defects");
+  std::vector<Crack> cracks;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string path = IndexPath("defects", i);
+    RequireObject(v[i], path);
+    Crack c;
+    const std::string pts_path = JoinPath(path, "points");
+    const Json& pts = RequireKey(v[i], "points", path);
+    RequireArray(pts, pts_path);
+    for (size_t k = 0; k < pts.size(); ++k)
+      c.points.push_back(ReadVec3(pts[k], IndexPath(pts_path, k)));
+    c.width_mm = ReadNumber(RequireKey(v[i], "width_mm", path), JoinPath(path, "width_mm"));
+    cracks.push_back(std::move(c));
+  }
+  return cracks;
+}
+
 Scene ParseScene(const Json& j) {
   Scene s;
   RequireObject(j, "(top level)");
@@ -58,6 +76,7 @@ Scene ParseScene(const Json& j) {
     s.start = ReadVec3(j.at("start"), "start");
     s.has_start = true;
   }
+  if (j.contains("defects")) s.defects = ReadDefects(j.at("defects"));
   return s;
 }
 
@@ -105,6 +124,15 @@ std::string SceneToJsonText(const Scene& scene) {
     obstacles.push_back({{"min", ToJson(b.min)}, {"max", ToJson(b.max)}});
   j["obstacles"] = obstacles;
   if (scene.has_start) j["start"] = ToJson(scene.start);
+  if (!scene.defects.empty()) {
+    Json defects = Json::array();
+    for (const Crack& c : scene.defects) {
+      Json pts = Json::array();
+      for (const Vec3& p : c.points) pts.push_back(ToJson(p));
+      defects.push_back({{"points", pts}, {"width_mm", c.width_mm}});
+    }
+    j["defects"] = defects;
+  }
   return DumpPretty(j);
 }
 

@@ -17,6 +17,8 @@ namespace {
 
 // Stream of the obstacle boxes; the wall placements use streams 0, 1, 2, ... (one per restart).
 constexpr uint64_t kObstacleStream = 0x6F6273746163ull;
+// Stream of the cracks, independent of walls and boxes.
+constexpr uint64_t kDefectStream = 0x637261636B73ull;
 // Candidate poses tried for one drawn shape before its sizes are drawn again.
 constexpr int kPosesPerShape = 40;
 
@@ -159,6 +161,9 @@ void CheckGeneratorOptions(const GeneratorOptions& opts) {
   if (opts.obstacles < 0 || opts.obstacles > 1000) {
     throw std::invalid_argument(fmt::format("obstacles: {} is not in 0..1000", opts.obstacles));
   }
+  if (opts.defects < 0 || opts.defects > 1000) {
+    throw std::invalid_argument(fmt::format("defects: {} is not in 0..1000", opts.defects));
+  }
   auto positive = [](const char* name, double v) {
     if (!(v > 0 && std::isfinite(v))) {
       throw std::invalid_argument(fmt::format("{}: {} must be positive", name, v));
@@ -214,6 +219,10 @@ Scene GenerateScene(const GeneratorOptions& opts) {
   }
   Rng obstacle_rng(DeriveSeed(opts.seed, kObstacleStream));
   PlaceObstacles(scene, opts.obstacles, opts.obstacle, obstacle_rng);
+  if (opts.defects > 0) {
+    Rng defect_rng(DeriveSeed(opts.seed, kDefectStream));
+    PlaceDefects(scene, opts.defects, opts.defect, defect_rng);
+  }
   return scene;
 }
 

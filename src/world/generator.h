@@ -21,6 +21,17 @@ struct ObstacleOptions {
   int max_tries_per_box = 3000;     ///< candidate positions drawn before giving up
 };
 
+/// Sizes and shapes of the generated cracks (Scene::defects).
+struct DefectOptions {
+  SizeRange width_mm{0.3, 3.0};      ///< crack width, mm, drawn uniformly
+  SizeRange length_m{0.1, 1.5};      ///< crack length (a branch: see branch_*), m
+  double step_m = 0.05;              ///< polyline step, m
+  double turn_deg = 20.0;            ///< largest direction change per step, deg
+  double margin_m = 0.1;             ///< min distance from a face's edges, floor and ceiling, m
+  double branch_probability = 0.25;  ///< chance that a crack branches off the previous one
+  int max_tries_per_crack = 200;     ///< candidate starts before giving up
+};
+
 /// Everything that determines a generated scene; the same options give the same scene byte
 /// for byte on any machine.
 struct GeneratorOptions {
@@ -38,6 +49,8 @@ struct GeneratorOptions {
   double max_chord_m = 0.24;           ///< arc / circle chords before 1 mm rounding (SPEC: 0.25), m
   ComponentSizes sizes;                ///< size ranges of the six component kinds
   ObstacleOptions obstacle;            ///< the hidden boxes
+  int defects = 0;                     ///< cracks to place on target faces, 0..1000
+  DefectOptions defect;                ///< the cracks
   int max_tries_per_component = 3000;  ///< candidate poses of one component before a restart
   int max_restarts = 25;               ///< fresh placements (next sub-seed) before giving up
 };
@@ -71,5 +84,13 @@ Scene GenerateScene(const GeneratorOptions& opts = {});
 /// least opts.clearance_m from all solids and other boxes. Throws std::runtime_error when a box
 /// finds no place after opts.max_tries_per_box candidates.
 void PlaceObstacles(Scene& scene, int count, const ObstacleOptions& opts, Rng& rng);
+
+/// Adds `count` cracks to `scene` with the random stream `rng`, following `opts`: each on a
+/// target face drawn with probability proportional to its length, a random walk of
+/// opts.step_m steps turning at most opts.turn_deg per step, kept opts.margin_m inside the
+/// face; with opts.branch_probability a crack starts on the previous one (same face) at
+/// 30-70 deg from it, 0.3-0.6 of its length. Points rounded to 1 mm, widths to 0.01 mm.
+/// Throws std::runtime_error when a crack finds no place after opts.max_tries_per_crack starts.
+void PlaceDefects(Scene& scene, int count, const DefectOptions& opts, Rng& rng);
 
 }  // namespace asip

@@ -7,6 +7,7 @@
 
 #include "geometry/polygon.h"
 #include "geometry/polygon_index.h"
+#include "world/defects.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -54,6 +55,11 @@ void CheckAllCoordinates(const Scene& scene, double limit) {
       CheckCoordinates(scene.walls[w].points[i], Idx(Idx("walls", w) + ".points", i), limit);
     }
   }
+  for (size_t d = 0; d < scene.defects.size(); ++d) {
+    for (size_t i = 0; i < scene.defects[d].points.size(); ++i) {
+      CheckCoordinates(scene.defects[d].points[i], Idx(Idx("defects", d) + ".points", i), limit);
+    }
+  }
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     CheckCoordinates(scene.obstacles[i].min, Idx("obstacles", i) + ".min", limit);
     CheckCoordinates(scene.obstacles[i].max, Idx("obstacles", i) + ".max", limit);
@@ -80,6 +86,7 @@ void CheckSizes(const Scene& scene, const SceneLimits& limits) {
     total_points += wall.points.size();
     total_length += PolylineLength(wall.points, wall.closed);
   }
+  for (const Crack& crack : scene.defects) total_points += crack.points.size();
   if (total_points > static_cast<size_t>(limits.max_points)) {
     throw SceneError(
         "walls", fmt::format("{} points exceed the limit of {}", total_points, limits.max_points));
@@ -178,6 +185,7 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
   }
   CheckObstacles(scene);
   if (scene.has_start) CheckStart(scene);
+  ValidateDefects(scene, limits);
 }
 
 Vec3 DefaultStart(const Scene& scene) {

@@ -32,10 +32,22 @@ struct SceneLimits {
   double max_wall_length_m = 20000.0;  ///< total length of boundary and wall polylines, m
   int max_points = 1000000;            ///< total polyline points
   int max_obstacles = 100000;          ///< obstacle boxes
+  int max_defects = 100000;            ///< cracks in `defects`
   double max_wall_height_m = 100.0;    ///< m, wall_height (target cells grow with it)
   double max_abs_coord_m = 1e6;        ///< largest |coordinate| of any point, box or start, m
                                        ///< (beyond it doubles keep no millimetres)
 };
+
+/// A crack on a target face: a polyline in world metres whose points all lie within
+/// kDefectFaceTolerance of one target face (the face is derived from the points, not stored).
+/// A branch is a crack of its own that starts on another.
+struct Crack {
+  std::vector<Vec3> points;  ///< m, world frame, at least 2
+  double width_mm = 1.0;     ///< opening width, mm, in (0, 100]
+};
+
+/// Largest distance of a crack's point from its face, m.
+inline constexpr double kDefectFaceTolerance = 0.01;
 
 struct Scene {
   double wall_height = 3.0;  ///< m, every wall and the boundary
@@ -44,6 +56,7 @@ struct Scene {
   std::vector<Box> obstacles;  ///< the truth: never read by the global planner
   Vec3 start = Vec3::Zero();   ///< take-off position, m
   bool has_start = false;      ///< false: DefaultStart() is used
+  std::vector<Crack> defects;  ///< the truth of the inspection product: never read by planners
 };
 
 /// A semantic error in a scene, with the JSON path of the offending element
@@ -61,7 +74,8 @@ class SceneError : public std::runtime_error {
 /// Checks everything the SPEC requires of a scene beyond syntax: polygons with at least three
 /// distinct points and non-zero area, no zero-length wall segment, a simple boundary, walls
 /// inside the boundary, positive height, non-negative thickness, boxes with min <= max, start
-/// in free space, and the size limits. Throws SceneError naming the first problem.
+/// in free space, cracks lying on a target face (world/defects.h), and the size limits. Throws
+/// SceneError naming the first problem.
 void ValidateScene(const Scene& scene, const SceneLimits& limits = {});
 
 /// The default take-off: 1 m in from the boundary's first corner along its inner bisector, at

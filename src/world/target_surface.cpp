@@ -36,16 +36,13 @@ double TargetSurface::FlaggedArea(const std::vector<uint8_t>& flags) const {
   return a;
 }
 
-TargetSurface BuildTargetSurface(const Scene& scene, double cell_size) {
-  const Solids solids(scene);
-  TargetSurface s;
-  s.cell_size = cell_size;
-  s.wall_height = scene.wall_height;
+std::vector<Face> TargetFaces(const Solids& solids) {
+  std::vector<Face> faces;
   // Boundary: counter-clockwise, so the interior (free side) is on the left of each edge.
   const Polyline2& b = solids.boundary();
   for (size_t i = 0; i < b.size(); ++i) {
     const Vec2 &p = b[i], &q = b[(i + 1) % b.size()];
-    s.faces.push_back({p, q, Perp((q - p).normalized()), -1, static_cast<int>(i)});
+    faces.push_back({p, q, Perp((q - p).normalized()), -1, static_cast<int>(i)});
   }
   // Outlines: counter-clockwise around the solid, so free space is on the right.
   for (const SolidOutline& o : solids.outlines()) {
@@ -53,9 +50,18 @@ TargetSurface BuildTargetSurface(const Scene& scene, double cell_size) {
       if (o.edge_is_cap[i]) continue;
       const Vec2 &p = o.polygon[i], &q = o.polygon[(i + 1) % o.polygon.size()];
       if ((q - p).norm() < 1e-9) continue;
-      s.faces.push_back({p, q, -Perp((q - p).normalized()), o.wall, static_cast<int>(i)});
+      faces.push_back({p, q, -Perp((q - p).normalized()), o.wall, static_cast<int>(i)});
     }
   }
+  return faces;
+}
+
+TargetSurface BuildTargetSurface(const Scene& scene, double cell_size) {
+  const Solids solids(scene);
+  TargetSurface s;
+  s.cell_size = cell_size;
+  s.wall_height = scene.wall_height;
+  s.faces = TargetFaces(solids);
   for (size_t f = 0; f < s.faces.size(); ++f) {
     const Face& face = s.faces[f];
     const Vec2 dir = face.b - face.a;

@@ -50,6 +50,12 @@ struct TargetSurface {
   double FlaggedArea(const std::vector<uint8_t>& flags) const;
 };
 
+class Solids;
+
+/// The target faces of the solids, in the order of TargetSurface::faces: the boundary's edges,
+/// then each outline's non-cap edges of non-zero length.
+std::vector<Face> TargetFaces(const Solids& solids);
+
 /// Builds the target faces (inner faces of the boundary, long sides of open walls, outer
 /// faces of closed footprints) and cuts them into cells of cell_size (m).
 TargetSurface BuildTargetSurface(const Scene& scene, double cell_size);

@@ -1,0 +1,103 @@
+// asip inspect: the inspection product of a flight (frames, cracks, defects.json, score);
+// asip detect: the crack detector on plain photographs.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "common/error.h"
+#include "common/files.h"
+#include "formats/json_util.h"
+#include "formats/plan_json.h"
+#include "formats/scene_json.h"
+#include "inspect/inspection.h"
+#include "inspect/photo_detect.h"
+#include "progress.h"
+
+namespace asip::cli {
+namespace {
+
+// Options from a JSON file (empty path: defaults); errors name the file.
+InspectOptions LoadInspectOptions(const std::string& path) {
+  if (path.empty()) return {};
+  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
+  try {
+    return InspectOptionsFromJson(nlohmann::json::parse(j.dump()));
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));
+  }
+}
+
+}  // namespace
+
+void AddInspect(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "inspect", "Render the camera's frames along a run, detect cracks, fuse them into defects");
+  struct Args {
+    std::string scene, run, out, config;
+    int sample_every = 0;
+    bool no_images = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1), its defects are the truth")
+      ->required();
+  cmd->add_option("RUN", a->run, "Run file (asip-run/1) of a flight in that scene")->required();
+  cmd->add_option("--out", a->out,
+                  "Output folder: frames, frames.json, defects.json, "
+                  "inspection.json")
+      ->required();
+  cmd->add_option("--config", a->config,
+                  "JSON inspection options (sections render, detector, fusion, score)");
+  cmd->add_option("--sample-every", a->sample_every,
+                  "Also a frame at every N-th camera sample (0: the visited viewpoints only)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-images", a->no_images, "Do not write the frames' PNGs");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a, cmd] {
+    const Scene scene = LoadScene(a->scene);
+    const PlanOrRun input = LoadPlanOrRun(a->run);
+    if (!std::holds_alternative<Run>(input)) {
+      throw InputError(fmt::format("{}: a plan, not a run (asip-run/1)", a->run));
+    }
+    const Run& run = std::get<Run>(input);
+    CheckRunInScene(scene, run, a->run, a->scene);
+    InspectOptions o = LoadInspectOptions(a->config);
+    if (cmd->count("--sample-every") > 0) o.sample_every = a->sample_every;
+    if (a->no_images) o.write_images = false;
+    std::unique_ptr<ProgressBar> bar;
+    const InspectionResult r = RunInspection(scene, run, o, a->out, [&](int done, int total) {
+      if (!bar) bar = std::make_unique<ProgressBar>("inspect", total, a->quiet);
+      bar->Update(done);
+    });
+    bar.reset();
+    std::cout << fmt::format(
+        "wrote {}: {} frames (render {:.1f} ms, detection {:.1f} ms per frame, median), {} "
+        "defects\n",
+        a->out, r.captures.size(), MedianOf(r.render_ms), MedianOf(r.detect_ms), r.defects.size());
+    if (!scene.defects.empty()) std::cout << ScoreToText(r.score, o.score);
+  });
+}
+
+void AddDetect(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "detect", "Detect cracks in photographs: a mask PNG and the polylines (JSON) per image");
+  struct Args {
+    std::vector<std::string> images;
+    std::string out, config;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("IMAGE", a->images, "Images (PNG, JPEG, ...)")->required();
+  cmd->add_option("--out", a->out, "Output folder")->required();
+  cmd->add_option("--config", a->config, "JSON inspection options (its detector section is used)");
+  cmd->callback([a] {
+    const InspectOptions o = LoadInspectOptions(a->config);
+    const std::vector<int> found = DetectPhotos(a->images, a->out, o.detector);
+    for (size_t i = 0; i < found.size(); ++i) {
+      std::cout << fmt::format("{}: {} cracks -> {}/{}\n", a->images[i], found[i], a->out,
+                               MaskNameOf(a->images[i]));
+    }
+  });
+}
+
+}  // namespace asip::cli
