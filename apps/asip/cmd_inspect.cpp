@@ -7,8 +7,6 @@
 
 #include "commands.h"
 #include "common/error.h"
-#include "common/files.h"
-#include "formats/json_util.h"
 #include "formats/plan_json.h"
 #include "formats/scene_json.h"
 #include "inspect/inspection.h"
@@ -16,20 +14,6 @@
 #include "progress.h"
 
 namespace asip::cli {
-namespace {
-
-// Options from a JSON file (empty path: defaults); errors name the file.
-InspectOptions LoadInspectOptions(const std::string& path) {
-  if (path.empty()) return {};
-  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
-  try {
-    return InspectOptionsFromJson(nlohmann::json::parse(j.dump()));
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: {}", path, e.what()));
-  }
-}
-
-}  // namespace
 
 void AddInspect(CLI::App& app) {
   auto* cmd = app.add_subcommand(

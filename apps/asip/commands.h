@@ -28,5 +28,7 @@ void AddInspect(CLI::App& app);
 void AddDetect(CLI::App& app);
 /// `bench missions` and `bench soak`, on the `bench` subcommand that AddBench made.
 void AddBenchMissions(CLI::App& bench);
+/// `bench inspect`, on the `bench` subcommand.
+void AddBenchInspect(CLI::App& bench);
 
 }  // namespace asip::cli

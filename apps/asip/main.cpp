@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   asip::cli::AddExport(app);
   asip::cli::AddBench(app);
   asip::cli::AddBenchMissions(*app.get_subcommand("bench"));
+  asip::cli::AddBenchInspect(*app.get_subcommand("bench"));
   asip::cli::AddDemo(app);
   std::string names;
   bool known = false;

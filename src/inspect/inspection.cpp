@@ -69,7 +69,7 @@ nlohmann::ordered_json InspectOptionsToJson(const InspectOptions& o) {
 }
 
 InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOptions& base) {
-  CheckKeys(j, {"visits", "sample_every", "write_images", "render", "detector", "fusion", "score"});
+  CheckKeys(j, {"visits", "sample_every", "render", "detector", "fusion", "score"});
   InspectOptions o = base;
   if (j.contains("visits")) {
     if (!j.at("visits").is_boolean()) throw std::runtime_error("visits: not a boolean");
@@ -93,6 +93,16 @@ InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOpti
     return r;
   });
   return o;
+}
+
+InspectOptions LoadInspectOptions(const std::string& path) {
+  if (path.empty()) return {};
+  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
+  try {
+    return InspectOptionsFromJson(nlohmann::json::parse(j.dump()));
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));
+  }
 }
 
 std::vector<Capture> CapturePoints(const Run& run, double rate_hz, const InspectOptions& o) {

@@ -30,6 +30,10 @@ nlohmann::ordered_json InspectOptionsToJson(const InspectOptions& o);
 /// std::runtime_error "section.key: what is wrong", also for an unknown key.
 InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOptions& base = {});
 
+/// Options from a JSON file (empty path: the defaults); throws InputError "FILE: key: what is
+/// wrong".
+InspectOptions LoadInspectOptions(const std::string& path);
+
 /// A capture point: when and from where a frame is taken.
 struct Capture {
   double t = 0.0;      ///< s
