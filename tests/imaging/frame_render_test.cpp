@@ -14,11 +14,11 @@ namespace asip {
 namespace {
 
 // 10 x 8 room, 3 m high; the camera at (5, 4, 1.5) looks at the wall y = 0 (face 0).
-struct Setup {
+struct WallView {
   Scene scene = test::RectRoom(10, 8);
   CameraPose pose;
   Intrinsics k;
-  Setup() {
+  WallView() {
     pose.p = Vec3(5, 4, 1.5);
     pose.yaw = -kPi / 2;
     CameraModel c;
@@ -36,7 +36,7 @@ RenderOptions Plain() {
 }
 
 TEST(Pinhole, IntrinsicsProjectionAndLiftingByHand) {
-  const Setup s;
+  const WallView s;
   EXPECT_NEAR(s.k.fx, 160 / std::tan(DegToRad(43.5)), 1e-9);
   EXPECT_NEAR(s.k.fy, 90 / std::tan(DegToRad(29.0)), 1e-9);
   // Facing -y, the image's right is -x: a point 0.2 m toward +x is left of the centre.
@@ -51,7 +51,7 @@ TEST(Pinhole, IntrinsicsProjectionAndLiftingByHand) {
 }
 
 TEST(FrameRender, DepthAndSurfaceMatchTheProjection) {
-  const Setup s;
+  const WallView s;
   const RenderWorld world(s.scene);
   const Frame f = RenderFrame(world, s.k, s.pose, Plain(), 0);
   // The floor meets the wall at v = cy + fy * 1.5 / 4, the ceiling at cy - fy * 1.5 / 4.
@@ -74,7 +74,7 @@ TEST(FrameRender, DepthAndSurfaceMatchTheProjection) {
 }
 
 TEST(FrameRender, CrackIsDrawnAtItsTrueWidth) {
-  Setup s;
+  WallView s;
   // A vertical crack 2 mm wide at x = 5.3 on the wall, seen 4 m away: a pixel spans
   // 4 / fx = 17.7 mm, so the crack darkens about 2 / 17.7 of one column (or two).
   s.scene.defects.push_back({{Vec3(5.3, 0, 1.0), Vec3(5.3, 0, 2.0)}, 2.0});
@@ -84,7 +84,7 @@ TEST(FrameRender, CrackIsDrawnAtItsTrueWidth) {
   const Frame bare = RenderFrame(RenderWorld(test::RectRoom(10, 8)), s.k, s.pose, o, 0);
   const auto uvd = ProjectPoint(s.k, s.pose, Vec3(5.3, 0, 1.5));
   const int row = static_cast<int>(uvd->y());
-  double lost = 0.0, base = 0.0;
+  double lost = 0.0;  // the share of one pixel's light the crack takes, summed over the row
   int darkest = -1;
   double most = 0.0;
   for (int i = 0; i < s.k.width; ++i) {
@@ -94,12 +94,12 @@ TEST(FrameRender, CrackIsDrawnAtItsTrueWidth) {
       most = d;
       darkest = i;
     }
-    lost += d;
-    base = bare.rgb[3 * px + 1];
+    lost += d / bare.rgb[3 * px + 1];
   }
   EXPECT_EQ(darkest, static_cast<int>(uvd->x()));
-  const double g = 4.0 / s.k.fx;
-  EXPECT_NEAR(lost / (o.crack_darkness * base), 0.002 / g, 0.01);
+  const double g = (Vec3(5.3, 0, 1.5) - s.pose.p).norm() / s.k.fx;  // footprint at its range
+  // Up to the 8-bit rounding of the one or two pixels it darkens (0.5 / 120 each).
+  EXPECT_NEAR(lost / o.crack_darkness, 0.002 / g, 0.01);
 }
 
 }  // namespace
