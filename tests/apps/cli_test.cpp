@@ -207,7 +207,7 @@ TEST_F(Cli, BadFlagsGiveOneLineAndStatusTwo) {
   ExpectError(Run("generate --config 1 --out " + P("no/such/dir/g.json")), "does not exist");
   ExpectError(Run("frobnicate"),
               "unknown subcommand 'frobnicate' (one of: generate, plan, evaluate, simulate, "
-              "render, import, import-bag, export, bench, demo)");
+              "inspect, detect, render, import, import-bag, export, bench, demo)");
   ExpectError(Run(""), "subcommand is required");
   Write("room.json", kRoom);
   ExpectError(Run("render " + P("room.json") + " --out " + P("x.pdf")),
