@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/arc_length.h"
+
 namespace asip {
 
 namespace {
@@ -24,8 +26,7 @@ TimedPath::TimedPath(std::vector<Vec3> points, std::vector<YawAnchor> yaws,
   for (const Vec3& p : points) {
     if (pts_.empty() || (p - pts_.back()).norm() > 1e-9) pts_.push_back(p);
   }
-  arc_.assign(pts_.size(), 0.0);
-  for (size_t i = 1; i < pts_.size(); ++i) arc_[i] = arc_[i - 1] + (pts_[i] - pts_[i - 1]).norm();
+  arc_ = ArcLengths(pts_);
   // The yaw anchors unwrapped from the start yaw, so that interpolation turns the shorter way.
   yaws_.push_back({0.0, options.start_yaw_rad});
   std::stable_sort(yaws.begin(), yaws.end(),
@@ -84,20 +85,9 @@ void TimedPath::Profile(const UavLimits& uav) {
   }
 }
 
-int TimedPath::SegmentOf(double s) const {
-  const auto it = std::upper_bound(arc_.begin(), arc_.end(), s);
-  const int i = static_cast<int>(it - arc_.begin()) - 1;
-  return std::clamp(i, 0, std::max(0, static_cast<int>(pts_.size()) - 2));
-}
+int TimedPath::SegmentOf(double s) const { return SegmentAt(arc_, s); }
 
-Vec3 TimedPath::PointAt(double s) const {
-  if (pts_.size() == 1) return pts_.front();
-  s = std::clamp(s, 0.0, length());
-  const int i = SegmentOf(s);
-  const double len = arc_[i + 1] - arc_[i];
-  const double u = len > 0 ? (s - arc_[i]) / len : 0.0;
-  return pts_[i] + u * (pts_[i + 1] - pts_[i]);
-}
+Vec3 TimedPath::PointAt(double s) const { return PointAtArc(pts_, arc_, s); }
 
 double TimedPath::SpeedAt(double s) const {
   if (pts_.size() == 1) return 0.0;
@@ -147,23 +137,7 @@ double TimedPath::ArcAt(double t) const {
 }
 
 void TimedPath::Advance(const Vec3& p) {
-  if (pts_.size() == 1) return;
-  double best_d = (PointAt(s_) - p).squaredNorm();
-  double best_s = s_;
-  const double s_max = s_ + opts_.lookahead_m;
-  for (int i = SegmentOf(s_); i + 1 < static_cast<int>(pts_.size()) && arc_[i] <= s_max; ++i) {
-    const Vec3 ab = pts_[i + 1] - pts_[i];
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 0 ? std::clamp((p - pts_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double s = std::min(arc_[i] + u * std::sqrt(len2), s_max);
-    if (s < s_) continue;
-    const double d = (PointAt(s) - p).squaredNorm();
-    if (d < best_d) {
-      best_d = d;
-      best_s = s;
-    }
-  }
-  s_ = best_s;
+  s_ = ProjectForward(pts_, arc_, p, s_, s_ + opts_.lookahead_m);
 }
 
 double TimedPath::Remaining(const Vec3& p) const {
