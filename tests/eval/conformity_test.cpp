@@ -18,12 +18,7 @@ Scene Room() {
   return s;
 }
 
-Viewpoint Vp(int id, const Vec3& p) {
-  Viewpoint v;
-  v.id = id;
-  v.p = p;
-  return v;
-}
+using test::Vp;
 
 std::vector<std::string> Kinds(const std::vector<Violation>& v) {
   std::vector<std::string> k;

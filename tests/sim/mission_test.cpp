@@ -29,13 +29,7 @@ Plan StraightPlan(const Vec3& start, const std::vector<Viewpoint>& vps) {
   return plan;
 }
 
-Viewpoint Vp(int id, const Vec3& p, double yaw) {
-  Viewpoint v;
-  v.id = id;
-  v.p = p;
-  v.yaw = yaw;
-  return v;
-}
+using test::Vp;
 
 TEST(PathFollower, ProjectsMonotonicallyAndComesToRest) {
   PathFollower f({Vec3(0, 0, 1), Vec3(4, 0, 1), Vec3(4, 3, 1)});

@@ -1,5 +1,5 @@
-// Scenes for tests: small hand-made rooms (rectangles, walls, blocks, a take-off) and the
-// generator's benchmark scenes.
+// Scenes for tests: small hand-made rooms (rectangles, walls, blocks, a take-off), the
+// generator's benchmark scenes, and viewpoints for hand-made plans.
 #pragma once
 
 #include <cstdint>
@@ -7,9 +7,19 @@
 #include <utility>
 
 #include "world/generator.h"
+#include "world/plan.h"
 #include "world/scene.h"
 
 namespace asip::test {
+
+/// A viewpoint of a hand-made plan: id, position (m) and yaw (rad); no segment or cluster.
+inline Viewpoint Vp(int id, const Vec3& p, double yaw = 0.0) {
+  Viewpoint v;
+  v.id = id;
+  v.p = p;
+  v.yaw = yaw;
+  return v;
+}
 
 /// The `width_m` x `depth_m` rectangle with a corner at the origin, counter-clockwise from it:
 /// (0, 0), (width_m, 0), (width_m, depth_m), (0, depth_m).

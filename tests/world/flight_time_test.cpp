@@ -8,17 +8,12 @@
 #include <cmath>
 
 #include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
-Viewpoint Vp(int id, const Vec3& p, double yaw) {
-  Viewpoint v;
-  v.id = id;
-  v.p = p;
-  v.yaw = yaw;
-  return v;
-}
+using test::Vp;
 
 Plan PathPlan(const std::vector<Vec3>& path, const std::vector<Viewpoint>& vps) {
   Plan plan;
