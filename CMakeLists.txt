@@ -92,6 +92,8 @@ asip_layer(render asip_eval asip_formats PkgConfig::CAIRO)
 asip_layer(harness asip_eval asip_global asip_render asip_config asip_inspect)
 
 option(ASIP_BUILD_APP "Build the asip program (the CLI tests need it)" ON)
+# Before ros/, whose tests it decides too.
+option(ASIP_BUILD_TESTS "Build the test suite" ON)
 
 # The ROS 1 adapter (ros/), when Debian's roscpp and rosbag are installed.
 option(ASIP_BUILD_ROS "Build the ROS 1 adapter (ros/) when roscpp is found" ON)
@@ -116,7 +118,6 @@ if(ASIP_BUILD_APP)
   endif()
 endif()
 
-option(ASIP_BUILD_TESTS "Build the test suite" ON)
 if(ASIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
