@@ -16,16 +16,27 @@ FaceIndex RoomFaces() {
   return FaceIndex(TargetFaces(Solids(s)), s.wall_height);
 }
 
-TEST(Lifting, APixelLandsOnItsWall) {
-  const FaceIndex faces = RoomFaces();
+// A 320 x 180 camera at (5, 4, 1.5) facing -y, fronto-parallel to the wall y = 0 at 4 m,
+// with the depth image of that wall.
+struct FrontView {
+  Intrinsics k;
+  CameraPose pose;
+  std::vector<float> depth;
+};
+
+FrontView FacingTheWall() {
   CameraModel c;
   c.image_width_px = 320;
   c.image_height_px = 180;
-  const Intrinsics k = IntrinsicsOf(c);
   CameraPose pose;
   pose.p = Vec3(5, 4, 1.5);
   pose.yaw = -kPi / 2;
-  const std::vector<float> depth(320 * 180, 4.0f);  // the wall, fronto-parallel at 4 m
+  return {IntrinsicsOf(c), pose, std::vector<float>(320 * 180, 4.0f)};
+}
+
+TEST(Lifting, APixelLandsOnItsWall) {
+  const FaceIndex faces = RoomFaces();
+  const auto [k, pose, depth] = FacingTheWall();
   const std::vector<int> regions = FaceRegions(faces, k, pose, depth, 0.05, 4.0);
   EXPECT_EQ(regions[90 * 320 + 160], 1);
   DetectionResult det;
@@ -117,14 +128,7 @@ TEST(Scoring, PrecisionRecallAndLocalisationByHand) {
 }
 
 TEST(Scoring, SightingsNeedHalfTheCrackInView) {
-  CameraModel c;
-  c.image_width_px = 320;
-  c.image_height_px = 180;
-  const Intrinsics k = IntrinsicsOf(c);
-  CameraPose pose;
-  pose.p = Vec3(5, 4, 1.5);
-  pose.yaw = -kPi / 2;
-  const std::vector<float> depth(320 * 180, 4.0f);
+  const auto [k, pose, depth] = FacingTheWall();
   // In view at 4 m; the second crack lies mostly beyond the left edge of the image.
   const std::vector<std::vector<Vec3>> samples = {
       SamplePolyline({Vec3(5, 0, 1.4), Vec3(5.2, 0, 1.6)}, 0.01),
