@@ -18,7 +18,9 @@
 #include "sim/mission.h"
 #include "sim/path_follow.h"
 #include "sim/safety_guard.h"
+#include "sim/sim_sensors.h"
 #include "sim/timed_path.h"
+#include "sim/vehicle.h"
 
 namespace asip {
 namespace sim_internal {
@@ -55,29 +57,30 @@ struct LegState {
   Vec3 a = Vec3::Zero();       // the acceleration applied until the next control period
 };
 
-// Everything that changes while flying, with the per-step work.
+// Everything that changes while flying, with the per-step work. It flies `vehicle` over the
+// reference scene (its walls; obstacles, if listed, are not used) and sees only the vehicle's
+// state and scans.
 class Flight {
  public:
-  Flight(const Scene& truth, const SimOptions& o)
-      : truth_(truth),
-        o_(o),
-        solids_(truth),
-        maps_(truth, o),
+  Flight(const Scene& reference, const SimOptions& o, Vehicle* vehicle)
+      : o_(o),
+        vehicle_(*vehicle),
+        maps_(reference, o),
         field_(maps_.field()),
-        legs_(field_, o.uav, truth.wall_height, o.control.legs),
+        legs_(field_, o.uav, reference.wall_height, o.control.legs),
         mpc_(o.uav, MpcOpts(o)),
         wall_start_(std::chrono::steady_clock::now()) {
     const SimControlOptions& c = o.control;
     phys_dt_ = 1.0 / c.physics_hz;
     ctrl_every_ = StepsPer(c.physics_hz, c.control_hz);
     record_every_ = StepsPer(c.physics_hz, c.record_hz);
-    p_ = StartOf(truth);
+    Sync();
     if (o.view.adaptation != ViewAdaptation::kNominal) {
-      adapter_.emplace(truth, o.camera, o.cell_size_m, o.view);
+      adapter_.emplace(reference, o.camera, o.cell_size_m, o.view);
       view_every_ = StepsPer(c.physics_hz, o.view.planner.update_hz);
     }
-    result_.min_clearance_m = std::numeric_limits<double>::infinity();
-    maps_.Start(p_, yaw_);
+    vehicle_.Start(&maps_);
+    maps_.Start(p_);
     Record();
   }
 
@@ -117,12 +120,13 @@ class Flight {
     }
     result_.static_plans = legs_.static_plans();
     result_.static_fallbacks = legs_.static_fallbacks();
-    if (!std::isfinite(result_.min_clearance_m)) result_.min_clearance_m = 0.0;
     result_.sim_time_s = t_;
     return std::move(result_);
   }
 
   const Vec3& position() const { return p_; }
+  /// The live maps (what the flight has seen so far).
+  const LiveMaps& maps() const { return maps_; }
   const Vec3& velocity() const { return v_; }
   void NoteHandover() { ++result_.handovers; }
   /// The progress callback counts viewpoints from `first` out of `total`.
@@ -146,6 +150,7 @@ class Flight {
     yaw_goal_ = vp.yaw;
     view_settled_ = true;
     // Before planning a leg that cannot be flown.
+    if (std::string stop = vehicle_.StopReason(); !stop.empty()) return stop;
     if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
     LegState s{goal, give_up_after_s, PathFollower(legs_.Plan(leg), o_.control.follow)};
     s.last_progress = t_;
@@ -166,8 +171,10 @@ class Flight {
     return fmt::format("mission time limit of {:g} s reached", o_.limits.max_duration_s);
   }
 
-  // "" while within the simulated and the computation time limits, else the reason to stop.
+  // "" while within the simulated and the computation time limits and the vehicle goes on,
+  // else the reason to stop.
   std::string TimeLimit() {
+    if (std::string stop = vehicle_.StopReason(); !stop.empty()) return stop;
     if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
     const double wall_limit = o_.limits.max_wall_time_s;
     if (wall_limit > 0 && step_ % kWallClockEvery == 0 &&
@@ -310,31 +317,30 @@ class Flight {
   // Drops the points up to and including viewpoint `visited`.
   void DropThrough(int visited, Chunk* c) const;
 
-  // One physics step: the double integrator under `a`, the yaw rate limit toward yaw_goal,
-  // the true clearance and collisions, the sensors and maps, the trajectory record.
+  // One physics step of the vehicle under `a` toward yaw_goal, its scans into the maps, the
+  // field update, the trajectory record.
   void Step(const Vec3& a, double yaw_goal) {
-    p_ += v_ * phys_dt_ + 0.5 * a * phys_dt_ * phys_dt_;
-    v_ += a * phys_dt_;
-    const double dyaw = WrapAngle(yaw_goal - yaw_);
-    const double max_step = o_.uav.yaw_rate_max_rad_s * phys_dt_;
-    yaw_ = WrapAngle(yaw_ + std::clamp(dyaw, -max_step, max_step));
+    vehicle_.Step(a, yaw_goal, step_ % ctrl_every_ == 0, &maps_);
     ++step_;
-    t_ = step_ * phys_dt_;
-    const double c = TrueClearance(truth_, solids_, p_);
-    result_.min_clearance_m = std::min(result_.min_clearance_m, c);
-    const bool contact = c < o_.uav.radius_m;
-    if (contact && !in_contact_) ++result_.collisions;
-    in_contact_ = contact;
-    maps_.Update(step_, p_, yaw_);
+    Sync();
+    maps_.Update(step_, p_);
     if (step_ % record_every_ == 0) Record();
+  }
+
+  // The vehicle's state into the flight's copy.
+  void Sync() {
+    const VehicleState s = vehicle_.state();
+    t_ = s.t;
+    p_ = s.p;
+    v_ = s.v;
+    yaw_ = s.yaw;
   }
 
   // A trajectory sample of the run.
   void Record() { result_.run.trajectory.push_back({t_, p_, v_, yaw_}); }
 
-  const Scene& truth_;
   const SimOptions& o_;
-  Solids solids_;
+  Vehicle& vehicle_;
   LiveMaps maps_;
   const VoxelMapField& field_;  // maps_'s
   LegPlanner legs_;
@@ -350,7 +356,6 @@ class Flight {
   double t_ = 0.0;
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero();
   double yaw_ = 0.0;
-  bool in_contact_ = false;
   SimResult result_;
   const std::vector<Viewpoint>* route_vps_ = nullptr;  // the viewpoints of cluster flight
   std::vector<bool> skipped_;                          // per viewpoint, skipped in cluster flight

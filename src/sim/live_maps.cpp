@@ -1,14 +1,11 @@
-// The sensors and the live maps (see live_maps.h).
+// The live maps (see live_maps.h).
 #include "sim/live_maps.h"
 
-#include <algorithm>
-#include <cmath>
+#include "sim/sim_sensors.h"
 
 namespace asip {
 namespace {
 
-// The down sensor's nearest return [m].
-constexpr double kDownRangeMin = 0.05;
 // Log-odds written into the obstacle maps for a sensor return: occupied for good [1].
 constexpr float kReturnLogOdds = 100.0f;
 
@@ -20,69 +17,25 @@ VoxelMapOptions MapOptions(const SimOptions& o) {
 
 }  // namespace
 
-int StepsPer(double base_hz, double hz) {
-  return std::max(1, static_cast<int>(std::lround(base_hz / hz)));
+LiveMaps::LiveMaps(const Scene& reference, const SimOptions& o)
+    : map_resolution_m_(o.map.resolution_m),
+      map_(MakeSceneMap(reference, MapOptions(o))),
+      obstacles_(MakeSceneMap(reference, MapOptions(o))),
+      hits_(MakeSceneMap(reference, MapOptions(o))),
+      unexplained_(MakeSceneMap(reference, MapOptions(o))),
+      field_(reference, obstacles_, o.field) {
+  map_.SeedFromScene(reference);
+  obstacles_.SeedFromScene(reference);
+  field_every_ = StepsPer(o.control.physics_hz, o.control.field_hz);
 }
 
-LiveMaps::LiveMaps(const Scene& truth, const SimOptions& o)
-    : world_(BuildSensorWorld(truth, WorldKind::kTrue)),
-      map_resolution_m_(o.map.resolution_m),
-      map_(MakeSceneMap(truth, MapOptions(o))),
-      obstacles_(MakeSceneMap(truth, MapOptions(o))),
-      hits_(MakeSceneMap(truth, MapOptions(o))),
-      unexplained_(MakeSceneMap(truth, MapOptions(o))),
-      field_(truth, obstacles_, o.field),
-      rng_(o.sensors.noise_seed) {
-  map_.SeedFromScene(truth);
-  obstacles_.SeedFromScene(truth);
-  const SimSensorOptions& s = o.sensors;
-  const double physics_hz = o.control.physics_hz;
-  lidar_.horizontal_beams = s.lidar_horizontal_beams;
-  lidar_.vertical_beams = s.lidar_vertical_beams;
-  lidar_.noise_std_m = s.lidar_noise_std_m;
-  lidar_every_ = StepsPer(physics_hz, s.lidar_hz);
-  if (s.depth_hz > 0) {
-    depth_ = DepthFromCamera(o.camera, s.depth_width, s.depth_height);
-    depth_.noise_std_m = s.lidar_noise_std_m;
-    depth_every_ = StepsPer(physics_hz, s.depth_hz);
-  }
-  if (s.down_hz > 0) {
-    down_.hfov_deg = down_.vfov_deg = s.down_fov_deg;
-    down_.width = down_.height = s.down_rays;
-    down_.range_min_m = kDownRangeMin;
-    down_.range_max_m = s.down_range_m;
-    down_.noise_std_m = s.lidar_noise_std_m;
-    down_every_ = StepsPer(physics_hz, s.down_hz);
-  }
-  field_every_ = StepsPer(physics_hz, o.control.field_hz);
-}
+void LiveMaps::Start(const Vec3& p) { field_.Update(p); }
 
-void LiveMaps::Start(const Vec3& p, double yaw) {
-  Sense(p, yaw);
-  if (down_every_ > 0) SenseDown(p, yaw);
-  field_.Update(p);
-}
-
-void LiveMaps::Update(int64_t step, const Vec3& p, double yaw) {
-  if (step % lidar_every_ == 0) Sense(p, yaw);
-  if (depth_every_ > 0 && step % depth_every_ == 0) SenseDepth(p, yaw);
-  if (down_every_ > 0 && step % down_every_ == 0) SenseDown(p, yaw);
+void LiveMaps::Update(int64_t step, const Vec3& p) {
   if (step % field_every_ == 0) field_.Update(p);
 }
 
-void LiveMaps::Sense(const Vec3& p, double yaw) {
-  Insert(SimulateLidar(world_, CameraPose{p, yaw, 0.0}, lidar_, &rng_));
-}
-
-void LiveMaps::SenseDepth(const Vec3& p, double yaw) {
-  Insert(SimulateDepth(world_, CameraPose{p, yaw, 0.0}, depth_, &rng_));
-}
-
-void LiveMaps::SenseDown(const Vec3& p, double yaw) {
-  Insert(SimulateDepth(world_, CameraPose{p, yaw, -0.5 * kPi}, down_, &rng_));
-}
-
-void LiveMaps::Insert(const Scan& scan) {
+void LiveMaps::Insert(const Scan& scan, Sensor /*sensor*/) {
   map_.InsertScan(scan);
   for (size_t i = 0; i < scan.points.size(); ++i) {
     if (!scan.hit[i]) continue;

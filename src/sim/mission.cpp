@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "sim/flight.h"
+#include "sim/sim_vehicle.h"
 
 namespace asip {
 
@@ -119,7 +120,8 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   ValidateSimOptions(given);
   const auto wall_start = std::chrono::steady_clock::now();
   const SimOptions options = WithPlanCamera(given, plan);
-  sim_internal::Flight flight(truth, options);
+  SimVehicle vehicle(truth, options);
+  sim_internal::Flight flight(truth, options, &vehicle);
   std::vector<Unreachable> unreachable;
   size_t n = plan.viewpoints.size();
   const size_t first = std::min(static_cast<size_t>(options.limits.first_viewpoint), n);
@@ -149,6 +151,8 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
     if (options.progress) options.progress(i + 1 - first, n - first);
   }
   SimResult r = flight.Finish();
+  r.collisions = vehicle.collisions();
+  r.min_clearance_m = std::isfinite(vehicle.min_clearance_m()) ? vehicle.min_clearance_m() : 0.0;
   r.unreachable = std::move(unreachable);
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
