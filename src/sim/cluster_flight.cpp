@@ -235,6 +235,7 @@ size_t Flight::FlyClusters(const Route& route, size_t next, size_t end,
   ExtendChunk(route, end, &c);
   if (!PlanChunk(&c, v_.norm() > kAtRest)) return next;
   for (;;) {
+    current_ = next;
     if (!TimeLimit().empty()) return next;
     if (step_ % ctrl_every_ == 0 && !ClusterControl(route, next, end, &c, unreachable)) return next;
     if (adapter_ && step_ % view_every_ == 0) {

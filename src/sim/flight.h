@@ -129,10 +129,12 @@ class Flight {
   const LiveMaps& maps() const { return maps_; }
   const Vec3& velocity() const { return v_; }
   void NoteHandover() { ++result_.handovers; }
-  /// The progress callback counts viewpoints from `first` out of `total`.
-  void SetProgressRange(size_t first, size_t total) {
+  /// The progress callback counts viewpoints from `first` out of `total`; the observer's skips
+  /// are the size of *skips (the mission's list).
+  void SetProgressRange(size_t first, size_t total, const std::vector<Unreachable>* skips) {
     progress_first_ = first;
     progress_total_ = total;
+    skips_ = skips;
   }
 
  private:
@@ -147,6 +149,7 @@ class Flight {
   std::string FlyTo(const std::vector<Viewpoint>& vps, size_t i, const Vec3& goal,
                     std::vector<Vec3> leg, double give_up_after_s) {
     const Viewpoint& vp = vps[i];
+    current_ = i;
     yaw_goal_ = vp.yaw;
     view_settled_ = true;
     // Before planning a leg that cannot be flown.
@@ -320,11 +323,19 @@ class Flight {
   // One physics step of the vehicle under `a` toward yaw_goal, its scans into the maps, the
   // field update, the trajectory record.
   void Step(const Vec3& a, double yaw_goal) {
-    vehicle_.Step(a, yaw_goal, step_ % ctrl_every_ == 0, &maps_);
+    const bool control = step_ % ctrl_every_ == 0;
+    if (control && o_.observer) Observe();
+    vehicle_.Step(a, yaw_goal, control, &maps_);
     ++step_;
     Sync();
     maps_.Update(step_, p_);
     if (step_ % record_every_ == 0) Record();
+  }
+
+  // The progress to the observer.
+  void Observe() const {
+    o_.observer({t_, static_cast<int>(current_), static_cast<int>(result_.run.visits.size()),
+                 skips_ ? static_cast<int>(skips_->size()) : 0, static_cast<int>(progress_total_)});
   }
 
   // The vehicle's state into the flight's copy.
@@ -360,6 +371,8 @@ class Flight {
   const std::vector<Viewpoint>* route_vps_ = nullptr;  // the viewpoints of cluster flight
   std::vector<bool> skipped_;                          // per viewpoint, skipped in cluster flight
   size_t progress_first_ = 0, progress_total_ = 0;
+  size_t current_ = 0;                               // the viewpoint flown to
+  const std::vector<Unreachable>* skips_ = nullptr;  // the mission's skips
 };
 
 }  // namespace sim_internal

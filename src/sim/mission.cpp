@@ -116,12 +116,13 @@ sim_internal::Route MakeRoute(const Plan& plan, size_t first) {
 
 }  // namespace
 
-SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& given) {
-  ValidateSimOptions(given);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const SimOptions options = WithPlanCamera(given, plan);
-  SimVehicle vehicle(truth, options);
-  sim_internal::Flight flight(truth, options, &vehicle);
+namespace {
+
+// The viewpoints of `plan` flown with `vehicle` (viewpoints [first, n) of the limits): cluster
+// flight with stop-mode legs where it hands a viewpoint over, or stop mode throughout.
+SimResult Fly(const Scene& reference, const Plan& plan, const SimOptions& options,
+              Vehicle* vehicle) {
+  sim_internal::Flight flight(reference, options, vehicle);
   std::vector<Unreachable> unreachable;
   size_t n = plan.viewpoints.size();
   const size_t first = std::min(static_cast<size_t>(options.limits.first_viewpoint), n);
@@ -130,7 +131,7 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   }
   const sim_internal::Route route = MakeRoute(plan, first);
   const bool clusters = options.control.execution == ExecutionMode::kClusters;
-  flight.SetProgressRange(first, n - first);
+  flight.SetProgressRange(first, n - first, &unreachable);
   if (options.progress) options.progress(0, n - first);
   for (size_t i = first; i < n; ++i) {
     if (clusters) {
@@ -151,9 +152,32 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
     if (options.progress) options.progress(i + 1 - first, n - first);
   }
   SimResult r = flight.Finish();
+  r.unreachable = std::move(unreachable);
+  return r;
+}
+
+}  // namespace
+
+SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& given) {
+  ValidateSimOptions(given);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const SimOptions options = WithPlanCamera(given, plan);
+  SimVehicle vehicle(truth, options);
+  SimResult r = Fly(truth, plan, options, &vehicle);
   r.collisions = vehicle.collisions();
   r.min_clearance_m = std::isfinite(vehicle.min_clearance_m()) ? vehicle.min_clearance_m() : 0.0;
-  r.unreachable = std::move(unreachable);
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  RecordRun(plan, options, &r);
+  return r;
+}
+
+SimResult FlyMission(const Scene& reference, const Plan& plan, const SimOptions& given,
+                     Vehicle* vehicle) {
+  ValidateSimOptions(given);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const SimOptions options = WithPlanCamera(given, plan);
+  SimResult r = Fly(reference, plan, options, vehicle);
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   RecordRun(plan, options, &r);

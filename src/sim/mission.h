@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/sim_options.h"
+#include "sim/vehicle.h"
 #include "world/plan.h"
 #include "world/scene.h"
 #include "world/solids.h"
@@ -56,5 +57,13 @@ double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p);
 /// no progress is made for give_up_after_s, is skipped and listed with its reason.
 /// @throws std::invalid_argument for non-positive rates or limits.
 SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& options = {});
+
+/// Flies `plan` over the reference scene (its walls; listed obstacles are not used) with
+/// `vehicle`, whose state and scans are all the flight logic sees: the same logic as
+/// RunMission, for a vehicle outside the simulator (a ROS link). The true world is the
+/// vehicle's business: the result's collisions and min_clearance_m are 0.
+/// @throws std::invalid_argument for non-positive rates or limits.
+SimResult FlyMission(const Scene& reference, const Plan& plan, const SimOptions& options,
+                     Vehicle* vehicle);
 
 }  // namespace asip

@@ -87,6 +87,15 @@ struct SimLimitOptions {
   int max_viewpoints = -1;         ///< fly only this many viewpoints from there; < 0: all
 };
 
+/// Where a mission stands, as its observer sees it.
+struct FlightProgress {
+  double t = 0.0;      ///< mission time [s]
+  int viewpoint = 0;   ///< plan index of the viewpoint flown to
+  int visited = 0;     ///< viewpoints visited so far
+  int skipped = 0;     ///< viewpoints skipped so far
+  int viewpoints = 0;  ///< viewpoints to fly in all
+};
+
 struct SimOptions {
   UavLimits uav;               ///< the UAV: collision radius, speed, acceleration, yaw rate
   SimSensorOptions sensors;    ///< LiDAR, depth camera, down sensor
@@ -100,6 +109,9 @@ struct SimOptions {
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;
+  /// Called at every control period with the flight's progress (a ROS node's status); empty:
+  /// not called. Not recorded.
+  std::function<void(const FlightProgress&)> observer;
 };
 
 /// The record of a run's settings.sim: flat keys, the mode as `adapt` and `view_adaptation`.
