@@ -243,6 +243,81 @@ Scan ScanFromDepthImage(const sensor_msgs::Image& msg, const Intrinsics& k,
   return scan;
 }
 
+Intrinsics IntrinsicsOf(const DepthCameraModel& m) {
+  Intrinsics k;
+  k.width = m.width;
+  k.height = m.height;
+  k.fx = 0.5 * m.width / std::tan(0.5 * DegToRad(m.hfov_deg));
+  k.fy = 0.5 * m.height / std::tan(0.5 * DegToRad(m.vfov_deg));
+  k.cx = 0.5 * m.width - 0.5;
+  k.cy = 0.5 * m.height - 0.5;
+  return k;
+}
+
+sensor_msgs::CameraInfo ToCameraInfo(const Intrinsics& k, const std::string& frame,
+                                     double stamp_s) {
+  sensor_msgs::CameraInfo m;
+  m.header.stamp = Stamp(stamp_s);
+  m.header.frame_id = frame;
+  m.width = static_cast<uint32_t>(k.width);
+  m.height = static_cast<uint32_t>(k.height);
+  m.distortion_model = "plumb_bob";
+  m.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+  m.K = {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0};
+  m.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  m.P = {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+  return m;
+}
+
+Eigen::Isometry3d BodyToWorldFrame(const Vec3& p, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  t.translation() = p;
+  return t;
+}
+
+Eigen::Isometry3d OpticalToWorld(const CameraPose& pose) {
+  // Optical axes in the sensor frame (x forward, y left, z up): x right, y down, z forward.
+  Eigen::Matrix3d optical_to_sensor;
+  optical_to_sensor.col(0) = -Vec3::UnitY();
+  optical_to_sensor.col(1) = -Vec3::UnitZ();
+  optical_to_sensor.col(2) = Vec3::UnitX();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() =
+      (Eigen::AngleAxisd(pose.yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(-pose.pitch, Vec3::UnitY()))
+          .toRotationMatrix() *
+      optical_to_sensor;
+  t.translation() = pose.p;
+  return t;
+}
+
+sensor_msgs::Image DepthImageFromScan(const Scan& scan, const Intrinsics& k,
+                                      const Eigen::Isometry3d& camera_to_world,
+                                      const std::string& frame, double stamp_s) {
+  sensor_msgs::Image m;
+  m.header.stamp = Stamp(stamp_s);
+  m.header.frame_id = frame;
+  m.width = static_cast<uint32_t>(k.width);
+  m.height = static_cast<uint32_t>(k.height);
+  m.encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+  m.is_bigendian = 0;
+  m.step = m.width * 4;
+  std::vector<float> depth(static_cast<size_t>(k.width) * k.height, 0.0f);
+  const Eigen::Isometry3d world_to_camera = camera_to_world.inverse();
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    if (!scan.hit[i]) continue;
+    const Vec3 q = world_to_camera * scan.points[i];
+    if (q.z() <= 0) continue;
+    const long u = std::lround(k.fx * q.x() / q.z() + k.cx);
+    const long v = std::lround(k.fy * q.y() / q.z() + k.cy);
+    if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
+    depth[static_cast<size_t>(v) * k.width + u] = static_cast<float>(q.z());
+  }
+  m.data.resize(depth.size() * 4);
+  std::memcpy(m.data.data(), depth.data(), m.data.size());
+  return m;
+}
+
 geometry_msgs::PoseStamped ToPoseSetpoint(const TrajectorySample& s, const std::string& frame,
                                           double stamp_s) {
   geometry_msgs::PoseStamped m;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "sensing/depth_camera.h"
 #include "sensing/lidar.h"
 #include "world/plan.h"
 
@@ -75,6 +76,24 @@ Intrinsics FromCameraInfo(const sensor_msgs::CameraInfo& msg);
 Scan ScanFromDepthImage(const sensor_msgs::Image& msg, const Intrinsics& k,
                         const Eigen::Isometry3d& camera_to_world, double range_min_m,
                         double range_max_m, int stride = 1);
+
+/// The intrinsics of a simulated depth camera's pixel grid (DepthPixelDirections) with pixel
+/// centres at integer coordinates, as CameraInfo has them: fx = width / (2 tan(hfov / 2)),
+/// cx = width / 2 - 1/2, and the same for y.
+Intrinsics IntrinsicsOf(const DepthCameraModel& m);
+/// A CameraInfo of the intrinsics (plumb bob, no distortion).
+sensor_msgs::CameraInfo ToCameraInfo(const Intrinsics& k, const std::string& frame, double stamp_s);
+/// The optical frame (REP 103: z forward, x right, y down) of a camera looking along the body
+/// x axis of pose (yaw, pitch up positive), as camera_to_world.
+Eigen::Isometry3d OpticalToWorld(const CameraPose& pose);
+/// A level body frame at p with the given yaw, as body_to_world.
+Eigen::Isometry3d BodyToWorldFrame(const Vec3& p, double yaw);
+/// A 32FC1 depth image (metres along the optical axis, 0 where no return) of the hits of scan
+/// seen from the optical frame camera_to_world: each hit lands in the pixel its ray passes
+/// through; hits outside the image are dropped.
+sensor_msgs::Image DepthImageFromScan(const Scan& scan, const Intrinsics& k,
+                                      const Eigen::Isometry3d& camera_to_world,
+                                      const std::string& frame, double stamp_s);
 
 /// A setpoint of a timed reference sample, as mavros' setpoint_position / setpoint_velocity take
 /// them (world frame, level attitude at the sample's yaw).

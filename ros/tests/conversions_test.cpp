@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "testing/errors.h"
+#include "testing/scenes.h"
 
 namespace asip::ros1 {
 namespace {
@@ -148,6 +149,34 @@ TEST(RosConversions, DepthImagePixelsLiftThroughThePinhole) {
   s = ScanFromDepthImage(f, k, Eigen::Isometry3d::Identity(), 0.3, 4.0);
   ASSERT_EQ(s.points.size(), 1u);
   EXPECT_TRUE(s.points[0].isApprox(Vec3(-0.5 / 100 * 1.25, -1.0 / 100 * 1.25, 1.25), 1e-7));
+}
+
+// A simulated depth frame, written as an image through the camera's intrinsics and read back,
+// gives the same returns: every pixel's ray passes through its own pixel centre.
+TEST(RosConversions, SimulatedDepthFramesRoundTripThroughAnImage) {
+  const RayCaster world = BuildSensorWorld(test::RectRoom(6, 4), WorldKind::kTrue);
+  DepthCameraModel model;
+  model.width = 16;
+  model.height = 12;
+  for (const double pitch : {0.0, -0.5 * kPi}) {
+    const CameraPose pose{Vec3(2.0, 1.5, 1.2), 0.7, pitch};
+    const Scan scan = SimulateDepth(world, pose, model);
+    const Intrinsics k = IntrinsicsOf(model);
+    EXPECT_NEAR(k.cx, 7.5, 1e-12);
+    EXPECT_NEAR(FromCameraInfo(ToCameraInfo(k, "cam", 1.0)).fx, k.fx, 1e-12);
+    const Eigen::Isometry3d cam = OpticalToWorld(pose);
+    const Scan back = ScanFromDepthImage(DepthImageFromScan(scan, k, cam, "cam", 1.0), k, cam,
+                                         model.range_min_m, model.range_max_m);
+    std::vector<Vec3> hits;
+    for (size_t i = 0; i < scan.points.size(); ++i) {
+      if (scan.hit[i]) hits.push_back(scan.points[i]);
+    }
+    ASSERT_EQ(back.points.size(), hits.size()) << pitch;
+    for (size_t i = 0; i < hits.size(); ++i) {
+      EXPECT_LT((back.points[i] - hits[i]).norm(), 1e-5) << i;  // float32 depths
+    }
+    EXPECT_LT((back.origin - pose.p).norm(), 1e-12);
+  }
 }
 
 TEST(RosConversions, DepthImageErrors) {

@@ -254,6 +254,7 @@ class Flight {
   // The MPC's first input toward `ref`, direct tracking after a run of failed solves, then the
   // safety guard (which also brakes after no progress since `last_progress` for long).
   Vec3 TrackReference(const std::vector<MpcState>& ref, double last_progress, int* braking_run) {
+    if (o_.observer) last_reference_ = ref;
     const MpcSolution sol = mpc_.Solve({p_, v_}, ref, field_);
     ++result_.mpc_solves;
     Vec3 a = sol.a.empty() ? Vec3::Zero() : sol.a.front();
@@ -373,6 +374,7 @@ class Flight {
   size_t progress_first_ = 0, progress_total_ = 0;
   size_t current_ = 0;                               // the viewpoint flown to
   const std::vector<Unreachable>* skips_ = nullptr;  // the mission's skips
+  std::vector<MpcState> last_reference_;             // the last MPC reference (observed)
 };
 
 }  // namespace sim_internal
