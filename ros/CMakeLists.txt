@@ -48,7 +48,8 @@ foreach(pkg pluginlib class_loader rcpputils rcutils ament_index_cpp)
 endforeach()
 set_target_properties(asip_ros PROPERTIES CXX_STANDARD 17)
 target_compile_options(asip_ros PRIVATE ${ASIP_WARNINGS})
-target_link_libraries(asip_ros PUBLIC asip_formats asip_sensing ${asip_ros_link} Boost::system
+target_link_libraries(asip_ros PUBLIC asip_config asip_eval asip_sim asip_global asip_formats asip_sensing
+                      ${asip_ros_link} Boost::system
                       Boost::filesystem)
 
 if(ASIP_BUILD_TESTS)

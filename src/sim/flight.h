@@ -74,12 +74,12 @@ class Flight {
     phys_dt_ = 1.0 / c.physics_hz;
     ctrl_every_ = StepsPer(c.physics_hz, c.control_hz);
     record_every_ = StepsPer(c.physics_hz, c.record_hz);
+    vehicle_.Start(&maps_);
     Sync();
     if (o.view.adaptation != ViewAdaptation::kNominal) {
       adapter_.emplace(reference, o.camera, o.cell_size_m, o.view);
       view_every_ = StepsPer(c.physics_hz, o.view.planner.update_hz);
     }
-    vehicle_.Start(&maps_);
     maps_.Start(p_);
     Record();
   }
