@@ -8,7 +8,7 @@
 
 find_path(ASIP_ROSCPP_INCLUDE ros/ros.h)
 set(asip_ros_libs roscpp rosbag rosbag_storage roscpp_serialization rostime rosconsole
-    console_bridge class_loader cpp_common)
+    console_bridge class_loader cpp_common tf2_ros tf2 message_filters actionlib)
 set(ASIP_ROS_FOUND TRUE)
 if(NOT ASIP_ROSCPP_INCLUDE)
   set(ASIP_ROS_FOUND FALSE)
@@ -52,6 +52,25 @@ target_link_libraries(asip_ros PUBLIC asip_config asip_eval asip_sim asip_global
                       ${asip_ros_link} Boost::system
                       Boost::filesystem)
 
+# The nodes, and a ROS package folder for roslaunch and rosrun: build/ros/asip holds
+# package.xml, the launch and RViz files and the node programs (`source build/ros/setup.sh`
+# puts it on ROS_PACKAGE_PATH).
+set(ASIP_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros/asip)
+set(ASIP_ROS_PACKAGE_DIR ${ASIP_ROS_PACKAGE_DIR} PARENT_SCOPE)
+foreach(node asip_node asip_sim_node)
+  add_executable(${node} ${CMAKE_CURRENT_SOURCE_DIR}/nodes/${node}.cpp)
+  set_target_properties(${node} PROPERTIES CXX_STANDARD 17 RUNTIME_OUTPUT_DIRECTORY
+                                           ${ASIP_ROS_PACKAGE_DIR})
+  target_compile_options(${node} PRIVATE ${ASIP_WARNINGS})
+  target_link_libraries(${node} PRIVATE asip_ros)
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/package.xml ${ASIP_ROS_PACKAGE_DIR}/package.xml COPYONLY)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/launch ${ASIP_ROS_PACKAGE_DIR}/launch SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/rviz ${ASIP_ROS_PACKAGE_DIR}/rviz SYMBOLIC)
+file(WRITE ${PROJECT_BINARY_DIR}/ros/setup.sh
+     "# Puts asip's ROS package (nodes, launch and RViz files) on ROS_PACKAGE_PATH.\n"
+     "export ROS_PACKAGE_PATH=${PROJECT_BINARY_DIR}/ros\${ROS_PACKAGE_PATH:+:\$ROS_PACKAGE_PATH}\n")
+
 if(ASIP_BUILD_TESTS)
   file(GLOB ros_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   if(NOT ASIP_BUILD_APP)  # the *_cli_test files run the program
@@ -67,4 +86,18 @@ if(ASIP_BUILD_TESTS)
     add_dependencies(asip_ros_tests asip)
   endif()
   gtest_discover_tests(asip_ros_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # The loop over ROS in real time: alone on the machine (RUN_SERIAL), so that its rate and
+  # timing are those of the nodes and not of other tests.
+  if(ASIP_BUILD_APP)
+    add_executable(asip_ros_loop_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/loop/ros_loop_test.cpp)
+    set_target_properties(asip_ros_loop_tests PROPERTIES CXX_STANDARD 17)
+    target_compile_options(asip_ros_loop_tests PRIVATE ${ASIP_WARNINGS})
+    target_include_directories(asip_ros_loop_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_link_libraries(asip_ros_loop_tests PRIVATE asip_ros GTest::gtest_main)
+    target_compile_definitions(asip_ros_loop_tests PRIVATE ASIP_BIN="$<TARGET_FILE:asip>"
+                               ASIP_ROS_PACKAGE_PATH="${PROJECT_BINARY_DIR}/ros")
+    add_dependencies(asip_ros_loop_tests asip asip_node asip_sim_node)
+    gtest_discover_tests(asip_ros_loop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400
+                         RUN_SERIAL TRUE)
+  endif()
 endif()

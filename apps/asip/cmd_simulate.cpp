@@ -6,11 +6,11 @@
 #include <memory>
 
 #include "commands.h"
+#include "config/plan_source.h"
 #include "config/sim_options_json.h"
 #include "eval/run_metrics.h"
 #include "formats/plan_json.h"
 #include "formats/scene_json.h"
-#include "global/planner.h"
 #include "progress.h"
 #include "sim/mission.h"
 
@@ -73,8 +73,7 @@ void AddSimulate(CLI::App& app) {
     if (given("--first-viewpoint")) so.limits.first_viewpoint = f.limits.first_viewpoint;
     if (given("--lidar-noise-m")) so.sensors.lidar_noise_std_m = f.sensors.lidar_noise_std_m;
     if (given("--seed")) so.sensors.noise_seed = f.sensors.noise_seed;
-    const Plan plan =
-        a->plan.empty() ? PlanScene(scene, "asip", GlobalPlanOptions{}) : LoadPlan(a->plan);
+    const Plan plan = LoadOrMakePlan(scene, a->plan);
     std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints
     so.progress = [&bar, a](size_t done, size_t total) {
       if (!bar) bar = std::make_unique<ProgressBar>("simulate", total, a->quiet);

@@ -291,6 +291,33 @@ Eigen::Isometry3d OpticalToWorld(const CameraPose& pose) {
   return t;
 }
 
+Eigen::Isometry3d FromTransform(const geometry_msgs::Transform& msg) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  t.translation() = Vec3(msg.translation.x, msg.translation.y, msg.translation.z);
+  return t;
+}
+
+geometry_msgs::TransformStamped ToTransformStamped(const Eigen::Isometry3d& child_to_parent,
+                                                   const std::string& parent,
+                                                   const std::string& child, double stamp_s) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = Stamp(stamp_s);
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  m.transform.translation.x = child_to_parent.translation().x();
+  m.transform.translation.y = child_to_parent.translation().y();
+  m.transform.translation.z = child_to_parent.translation().z();
+  const Eigen::Quaterniond q(child_to_parent.rotation());
+  m.transform.rotation.x = q.x();
+  m.transform.rotation.y = q.y();
+  m.transform.rotation.z = q.z();
+  m.transform.rotation.w = q.w();
+  return m;
+}
+
 sensor_msgs::Image DepthImageFromScan(const Scan& scan, const Intrinsics& k,
                                       const Eigen::Isometry3d& camera_to_world,
                                       const std::string& frame, double stamp_s) {

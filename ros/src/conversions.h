@@ -4,6 +4,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -88,6 +89,11 @@ sensor_msgs::CameraInfo ToCameraInfo(const Intrinsics& k, const std::string& fra
 Eigen::Isometry3d OpticalToWorld(const CameraPose& pose);
 /// A level body frame at p with the given yaw, as body_to_world.
 Eigen::Isometry3d BodyToWorldFrame(const Vec3& p, double yaw);
+/// A transform message as an isometry (child frame to parent frame), and back.
+Eigen::Isometry3d FromTransform(const geometry_msgs::Transform& msg);
+geometry_msgs::TransformStamped ToTransformStamped(const Eigen::Isometry3d& child_to_parent,
+                                                   const std::string& parent,
+                                                   const std::string& child, double stamp_s);
 /// A 32FC1 depth image (metres along the optical axis, 0 where no return) of the hits of scan
 /// seen from the optical frame camera_to_world: each hit lands in the pixel its ray passes
 /// through; hits outside the image are dropped.

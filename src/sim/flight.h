@@ -336,7 +336,8 @@ class Flight {
   // The progress to the observer.
   void Observe() const {
     o_.observer({t_, static_cast<int>(current_), static_cast<int>(result_.run.visits.size()),
-                 skips_ ? static_cast<int>(skips_->size()) : 0, static_cast<int>(progress_total_)});
+                 skips_ ? static_cast<int>(skips_->size()) : 0, static_cast<int>(progress_total_),
+                 &last_reference_, &result_.run.visits, skips_, &maps_});
   }
 
   // The vehicle's state into the flight's copy.

@@ -13,12 +13,6 @@
 
 namespace asip {
 
-/// A planned viewpoint the mission skipped, and why.
-struct Unreachable {
-  int viewpoint = 0;  ///< plan viewpoint id
-  std::string reason;
-};
-
 struct SimResult {
   /// settings (the plan's, plus "sim"), the plan, trajectory, visits, and metrics the
   /// simulator knows itself: duration_s, collisions, min_clearance_m, unreachable_viewpoints

@@ -14,6 +14,7 @@
 #include "sim/map_field.h"
 #include "sim/path_follow.h"
 #include "sim/view_adaptation.h"
+#include "world/plan.h"
 #include "world/uav.h"
 
 namespace asip {
@@ -87,6 +88,14 @@ struct SimLimitOptions {
   int max_viewpoints = -1;         ///< fly only this many viewpoints from there; < 0: all
 };
 
+class LiveMaps;
+
+/// A planned viewpoint the mission skipped, and why.
+struct Unreachable {
+  int viewpoint = 0;  ///< plan viewpoint id
+  std::string reason;
+};
+
 /// Where a mission stands, as its observer sees it.
 struct FlightProgress {
   double t = 0.0;      ///< mission time [s]
@@ -94,6 +103,13 @@ struct FlightProgress {
   int visited = 0;     ///< viewpoints visited so far
   int skipped = 0;     ///< viewpoints skipped so far
   int viewpoints = 0;  ///< viewpoints to fly in all
+  /// The reference the MPC tracks over its horizon (samples 1/control_hz apart from now);
+  /// empty before the first solve.
+  const std::vector<MpcState>* reference = nullptr;
+  const std::vector<Visit>* visits = nullptr;       ///< the visits so far
+  const std::vector<Unreachable>* skips = nullptr;  ///< the skips so far
+  const LiveMaps* maps = nullptr;                   ///< the live maps
+  // The pointers are valid during the call.
 };
 
 struct SimOptions {
