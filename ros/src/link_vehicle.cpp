@@ -99,6 +99,7 @@ void LinkVehicle::Start(ScanSink* sink) {
     if (odom_stamp_ < 0) throw std::runtime_error("no odometry: the mission cannot start");
     t0_ = clock_.Now();
     s_ = odom_;
+    s_stamp_ = odom_stamp_;
     s_.t = 0.0;
     state_ = LinkState::kFlying;
     reason_.clear();
@@ -114,7 +115,7 @@ void LinkVehicle::Step(const Vec3& a, double yaw_goal, bool control, ScanSink* s
   if (control || a != last_a_) {
     last_a_ = a;
     Setpoint sp;
-    sp.stamp = now;
+    sp.stamp = s_stamp_;
     sp.p = s_.p + s_.v * period_ + 0.5 * a * period_ * period_;
     sp.v = s_.v + a * period_;
     sp.a = a;
@@ -137,6 +138,7 @@ void LinkVehicle::Step(const Vec3& a, double yaw_goal, bool control, ScanSink* s
   {
     std::lock_guard<std::mutex> lock(mu_);
     s_ = odom_;
+    s_stamp_ = odom_stamp_;
   }
   s_.t = clock_.Now() - t0_;
   returned_at_ = clock_.Now();

@@ -29,7 +29,7 @@ struct LinkOptions {
 /// every control period, and between them when the flight logic changes its input (a leg
 /// that starts between control periods).
 struct Setpoint {
-  double stamp = 0.0;     ///< clock time of sending [s]
+  double stamp = 0.0;     ///< time of the state it was computed from (of sending, for holds) [s]
   Vec3 p = Vec3::Zero();  ///< position [m], world frame
   Vec3 v = Vec3::Zero();  ///< velocity [m/s]
   Vec3 a = Vec3::Zero();  ///< acceleration [m/s^2]
@@ -110,6 +110,7 @@ class LinkVehicle : public Vehicle {
   // The flight thread's.
   double t0_ = 0.0, next_ = 0.0, returned_at_ = -1.0;
   VehicleState s_;
+  double s_stamp_ = 0.0;        // the stamp of the odometry s_ came from
   double sent_at_ = -1.0;       // the last setpoint's stamp, until its odometry comes back
   Vec3 last_a_ = Vec3::Zero();  // the input of the last setpoint
   LinkState state_ = LinkState::kIdle;

@@ -14,12 +14,14 @@ struct TrackingOptions {
   double position_gain = 0.1;  ///< k of the position correction [-]
 };
 
-/// For a setpoint (p*, v*) due T = 1/control_hz ahead of a state (p, v), the acceleration is
-/// the one that reaches v* in T, (v* - v) / T, plus a gentle correction of the position that
-/// constant acceleration would miss, k (p* - p - (v + v*) T / 2) / T^2 with k = position_gain,
-/// clamped per axis. The correction vanishes when the setpoint was computed from the same
-/// state (the vehicle then flies the planner's input exactly); for a hold (v* = 0) the loop
-/// is overdamped (a = k/T^2 e - (1 + k/2)/T v: no overshoot at a_max).
+/// A setpoint (p*, v*) is due one control period after its stamp (the time of the state it
+/// was computed from). Received at `now` in state (p, v), with T the time left until it is due
+/// (1/control_hz less the latency, kept within [1/2, 1] of it), the acceleration is the one
+/// that reaches v* in T, (v* - v) / T, plus a gentle correction of the position that constant
+/// acceleration would miss, k (p* - p - (v + v*) T / 2) / T^2 with k = position_gain, clamped
+/// per axis. The correction vanishes when the vehicle moved as the planner assumed since the
+/// stamp (it then flies the planner's input exactly, latency included); for a hold (v* = 0)
+/// the loop is overdamped (a = k/T^2 e - (1 + k/2)/T v: no overshoot at a_max).
 class SetpointTracker {
  public:
   explicit SetpointTracker(const TrackingOptions& o = {}) : o_(o) {}

@@ -204,6 +204,14 @@ TEST(SetpointTracker, ReachesTheSetpointStateAndBrakesWithoutSetpoints) {
   tr.OnSetpoint(sp, s, 0.0);
   EXPECT_LT((tr.Acceleration(s, 0.05) - a).norm(), 1e-12);
   EXPECT_LT((tr.Acceleration(s, 0.6) - Vec3(-2, 0, 0)).norm(), 1e-12);  // -v/T, clamped
+  // Received 30 ms after its stamp, by a vehicle that moved under that input meanwhile: the
+  // same input (the latency is compensated).
+  VehicleState later = s;
+  const double d = 0.03;
+  later.p = s.p + s.v * d + 0.5 * a * d * d;
+  later.v = s.v + a * d;
+  tr.OnSetpoint(sp, later, d);
+  EXPECT_LT((tr.Acceleration(later, d) - a).norm(), 1e-9);
 }
 
 }  // namespace
