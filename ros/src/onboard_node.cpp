@@ -249,8 +249,12 @@ void OnboardNode::Observe(const FlightProgress& p) {
       for (int y = 0; y < n.y(); ++y) {
         for (int x = 0; x < n.x(); ++x) {
           const Vec3i i = hits.lo() + Vec3i(x, y, z);
-          if (hits.StateAt(i) != VoxelState::kOccupied) continue;
-          voxels_.push_back({hits.CenterOf(i), unexplained.StateAt(i) == VoxelState::kOccupied});
+          // Returns off the reference map only: the walls show as coverage cells.
+          if (hits.StateAt(i) != VoxelState::kOccupied ||
+              unexplained.StateAt(i) != VoxelState::kOccupied) {
+            continue;
+          }
+          voxels_.push_back({hits.CenterOf(i), true});
         }
       }
     }
