@@ -24,8 +24,8 @@ namespace {
 
 // How long a cloud or image waits for its transform [s].
 constexpr double kTfWait = 0.1;
-// Flown-path samples and voxel snapshots per second [Hz].
-constexpr double kFlownHz = 2.0, kVoxelHz = 1.0;
+// Flown-path samples per second [Hz].
+constexpr double kFlownHz = 2.0;
 
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -239,24 +239,12 @@ void OnboardNode::Observe(const FlightProgress& p) {
   visited_.clear();
   for (const Visit& v : *p.visits) visited_.push_back(v.viewpoint);
   if (p.skips) skipped_ = *p.skips;
-  if (p.maps && now - voxels_at_ >= 1.0 / kVoxelHz) {
-    voxels_at_ = now;
-    voxels_.clear();
-    const VoxelMap& hits = p.maps->hits();
+  // The obstacles the reference map lacks, as they appear (incrementally: no map scans).
+  if (p.maps) {
     const VoxelMap& unexplained = p.maps->unexplained();
-    const Vec3i n = hits.size();
-    for (int z = 0; z < n.z(); ++z) {
-      for (int y = 0; y < n.y(); ++y) {
-        for (int x = 0; x < n.x(); ++x) {
-          const Vec3i i = hits.lo() + Vec3i(x, y, z);
-          // Returns off the reference map only: the walls show as coverage cells.
-          if (hits.StateAt(i) != VoxelState::kOccupied ||
-              unexplained.StateAt(i) != VoxelState::kOccupied) {
-            continue;
-          }
-          voxels_.push_back({hits.CenterOf(i), true});
-        }
-      }
+    const std::vector<Vec3i>& found = p.maps->unexplained_voxels();
+    for (; voxels_seen_ < found.size(); ++voxels_seen_) {
+      voxels_.push_back({unexplained.CenterOf(found[voxels_seen_]), true});
     }
   }
 }

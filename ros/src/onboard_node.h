@@ -92,7 +92,7 @@ class OnboardNode : public LinkClock {
   std::vector<int> visited_;
   std::vector<Unreachable> skipped_;
   std::vector<VoxelMark> voxels_;
-  double voxels_at_ = -1.0;
+  size_t voxels_seen_ = 0;         // of the live maps' unexplained voxels
   std::vector<CameraPose> poses_;  // camera samples not yet in the coverage
   double pose_at_ = -1.0;
   double camera_rate_hz_ = 10.0;  // the evaluator's camera samples per second [Hz]

@@ -50,7 +50,12 @@ void LiveMaps::Insert(const Scan& scan, Sensor /*sensor*/) {
       for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
           obstacles_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
-          if (!known) unexplained_.SetLogOdds(idx + Vec3i(dx, dy, dz), kReturnLogOdds);
+          if (known) continue;
+          const Vec3i q = idx + Vec3i(dx, dy, dz);
+          if (unexplained_.Contains(q) && unexplained_.StateAt(q) != VoxelState::kOccupied) {
+            unexplained_list_.push_back(q);
+          }
+          unexplained_.SetLogOdds(q, kReturnLogOdds);
         }
       }
     }

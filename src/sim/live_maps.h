@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "sensing/voxel_map.h"
 #include "sim/map_field.h"
@@ -35,6 +36,8 @@ class LiveMaps : public ScanSink {
   const VoxelMap& obstacles() const { return obstacles_; }      ///< what the planners avoid
   const VoxelMap& hits() const { return hits_; }                ///< what the sensors revealed
   const VoxelMap& unexplained() const { return unexplained_; }  ///< not in the reference map
+  /// The voxels of unexplained(), in the order they became occupied (for incremental readers).
+  const std::vector<Vec3i>& unexplained_voxels() const { return unexplained_list_; }
   const VoxelMapField& field() const { return field_; }
 
  private:
@@ -44,6 +47,7 @@ class LiveMaps : public ScanSink {
   VoxelMap obstacles_;
   VoxelMap hits_;
   VoxelMap unexplained_;
+  std::vector<Vec3i> unexplained_list_;
   VoxelMapField field_;
 };
 
