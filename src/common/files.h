@@ -10,12 +10,12 @@ namespace asip {
 /// Largest input file read, bytes.
 constexpr size_t kMaxInputBytes = 64u << 20;
 
-/// Reads a whole file; throws InputError for a missing file, a directory, an unreadable or
-/// empty file, or one over kMaxInputBytes.
+/// Reads a whole file; throws FileError for a missing file, a directory or an unreadable
+/// file, and InputError for an empty file or one over kMaxInputBytes.
 std::string ReadFileText(const std::string& path);
 
 /// Writes content to path through a temporary file in the same folder and a rename; throws
-/// InputError when the folder is missing or the write fails (the temporary file is removed).
+/// FileError when the folder is missing or the write fails (the temporary file is removed).
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 }  // namespace asip

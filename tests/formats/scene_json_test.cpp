@@ -6,6 +6,7 @@
 
 #include "formats/json_util.h"
 #include "testing/errors.h"
+#include "testing/files.h"
 
 namespace asip {
 namespace {
@@ -107,11 +108,26 @@ TEST(SceneJson, LimitsAreRefused) {
   EXPECT_EQ(ErrorOf(huge), "s.json: boundary: extent 3000.0 m exceeds the limit of 1000 m");
 }
 
+// What the file system refuses is a FileError; what the bytes hold is an InputError alone.
 TEST(SceneJson, FileErrors) {
-  EXPECT_EQ(test::ErrorText<InputError>([] { LoadScene("/nonexistent/scene.json"); }),
+  EXPECT_EQ(test::ErrorText<FileError>([] { LoadScene("/nonexistent/scene.json"); }),
             "/nonexistent/scene.json: no such file");
-  EXPECT_EQ(test::ErrorText<InputError>([] { LoadScene("/tmp"); }),
+  EXPECT_EQ(test::ErrorText<FileError>([] { LoadScene("/tmp"); }),
             "/tmp: is a directory, not a file");
+  EXPECT_EQ(test::ErrorText<FileError>([] { SaveScene(Scene{}, "/nonexistent/s.json"); }),
+            "/nonexistent/s.json: cannot write: folder /nonexistent does not exist");
+  const test::TempDir dir("scene_json_file_errors");
+  const std::string empty = dir.Write("empty.json", " \n");
+  EXPECT_EQ(test::ErrorText<InputError>([&] { LoadScene(empty); }), empty + ": empty file");
+  const auto unless_file_error = [&] {
+    try {
+      LoadScene(empty);
+    } catch (const FileError&) {
+      throw;
+    } catch (const InputError&) {
+    }
+  };
+  EXPECT_EQ(test::ErrorText<FileError>(unless_file_error), "(no error)");
 }
 
 }  // namespace
