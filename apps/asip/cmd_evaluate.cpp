@@ -3,7 +3,6 @@
 
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "commands.h"
 #include "eval/evaluate.h"
@@ -44,27 +43,13 @@ void AddEvaluate(CLI::App& app) {
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
     const PlanOrRun input = LoadPlanOrRun(a->input);
-    EvalOptions base = LoadEvalConfig(a->config);
-    std::optional<CameraModel> camera;
-    if (!a->camera.empty()) camera = LoadCameraFile(a->camera);
-    std::string text;
-    size_t violations = 0;
-    if (const Plan* plan = std::get_if<Plan>(&input)) {
-      EvalOptions o = EvalOptionsFromFile(plan->settings, base, a->input);
-      o.gsd_max_mm = a->gsd_mm;
-      if (camera) o.camera = *camera;
-      const PlanMetrics m = EvaluatePlan(scene, *plan, o);
-      violations = m.violations.size();
-      text = a->json ? DumpPretty(PlanMetricsToJson(m)) : FormatPlanMetrics(m);
-    } else {
-      const Run& run = std::get<Run>(input);
-      EvalOptions o = EvalOptionsFromFile(run.settings, base, a->input);
-      o.gsd_max_mm = a->gsd_mm;
-      if (camera) o.camera = *camera;
-      const RunMetrics m = EvaluateRun(scene, run, o);
-      violations = m.violations.size();
-      text = a->json ? DumpPretty(RunMetricsToJson(m)) : FormatRunMetrics(m);
-    }
+    const EvalOptions base = LoadEvalConfig(a->config);
+    EvalOverrides overrides;
+    overrides.gsd_max_mm = a->gsd_mm;
+    if (!a->camera.empty()) overrides.camera = LoadCameraFile(a->camera);
+    const PlanOrRunMetrics m = EvaluatePlanOrRun(scene, input, base, a->input, overrides);
+    const size_t violations = ViolationCount(m);
+    const std::string text = a->json ? DumpPretty(MetricsToJson(m)) : FormatMetrics(m);
     std::cout << text << std::flush;
     if (a->strict && violations > 0) {
       throw CheckFailed(fmt::format("{}: {} violation{} (--strict)", a->input, violations,

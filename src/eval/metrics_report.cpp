@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "common/files.h"
 #include "formats/json_util.h"
 #include "sensing/camera.h"
 
@@ -138,22 +139,58 @@ EvalOptions EvalOptionsFromFile(const nlohmann::ordered_json& settings, const Ev
   }
 }
 
-CameraModel LoadCameraFile(const std::string& path) {
-  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
-  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", path));
-  try {
-    return CameraFromJson(nlohmann::json(j));
-  } catch (const std::runtime_error& e) {
-    throw InputError(fmt::format("{}: {}", path, e.what()));
-  }
+EvalOptions EvalConfigFromJson(const nlohmann::ordered_json& j, const std::string& file) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", file));
+  // A config's keys are a plan's settings keys, so the messages say "settings." too.
+  return EvalOptionsFromFile(j, {}, file);
 }
 
 EvalOptions LoadEvalConfig(const std::string& path) {
   if (path.empty()) return {};
-  const nlohmann::ordered_json j = ParseJson(ReadFileText(path), path);
-  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", path));
-  // A config file's keys are a plan's settings keys, so the messages say "settings." too.
-  return EvalOptionsFromFile(j, {}, path);
+  return EvalConfigFromJson(ParseJson(ReadFileText(path), path), path);
+}
+
+CameraModel CameraFromConfig(const nlohmann::ordered_json& j, const std::string& file) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", file));
+  try {
+    return CameraFromJson(nlohmann::json(j));
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+}
+
+CameraModel LoadCameraFile(const std::string& path) {
+  return CameraFromConfig(ParseJson(ReadFileText(path), path), path);
+}
+
+PlanOrRunMetrics EvaluatePlanOrRun(const Scene& scene, const PlanOrRun& input,
+                                   const EvalOptions& base, const std::string& file,
+                                   const EvalOverrides& overrides) {
+  const auto options = [&](const nlohmann::ordered_json& settings) {
+    EvalOptions o = EvalOptionsFromFile(settings, base, file);
+    o.gsd_max_mm = overrides.gsd_max_mm;
+    if (overrides.camera) o.camera = *overrides.camera;
+    return o;
+  };
+  if (const Plan* plan = std::get_if<Plan>(&input)) {
+    return EvaluatePlan(scene, *plan, options(plan->settings));
+  }
+  const Run& run = std::get<Run>(input);
+  return EvaluateRun(scene, run, options(run.settings));
+}
+
+nlohmann::ordered_json MetricsToJson(const PlanOrRunMetrics& m) {
+  if (const PlanMetrics* p = std::get_if<PlanMetrics>(&m)) return PlanMetricsToJson(*p);
+  return RunMetricsToJson(std::get<RunMetrics>(m));
+}
+
+std::string FormatMetrics(const PlanOrRunMetrics& m) {
+  if (const PlanMetrics* p = std::get_if<PlanMetrics>(&m)) return FormatPlanMetrics(*p);
+  return FormatRunMetrics(std::get<RunMetrics>(m));
+}
+
+size_t ViolationCount(const PlanOrRunMetrics& m) {
+  return std::visit([](const auto& x) { return x.violations.size(); }, m);
 }
 
 }  // namespace asip
