@@ -210,6 +210,12 @@ Plan LoadPlan(const std::string& path) {
   throw InputError(fmt::format("{}: format: a run file, expected a plan (asip-plan/1)", path));
 }
 
+Run LoadRun(const std::string& path) {
+  PlanOrRun pr = LoadPlanOrRun(path);
+  if (auto* run = std::get_if<Run>(&pr)) return std::move(*run);
+  throw InputError(fmt::format("{}: format: a plan file, expected a run (asip-run/1)", path));
+}
+
 void SavePlan(const Plan& plan, const std::string& path) {
   WriteFileAtomic(path, DumpPretty(PlanToJson(plan)));
 }

@@ -21,7 +21,12 @@ using PlanOrRun = std::variant<Plan, Run>;
 PlanOrRun PlanOrRunFromJsonText(const std::string& text, const std::string& file);
 /// Reads a plan or run file; throws InputError "FILE: PATH: what is wrong".
 PlanOrRun LoadPlanOrRun(const std::string& path);
+/// LoadPlanOrRun of a plan; throws InputError "FILE: format: a run file, expected a plan
+/// (asip-plan/1)" for a run.
 Plan LoadPlan(const std::string& path);
+/// LoadPlanOrRun of a run; throws InputError "FILE: format: a plan file, expected a run
+/// (asip-run/1)" for a plan.
+Run LoadRun(const std::string& path);
 
 void SavePlan(const Plan& plan, const std::string& path);
 void SaveRun(const Run& run, const std::string& path);
