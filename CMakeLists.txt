@@ -32,6 +32,14 @@ if(ASIP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (python/) links the layers' static libraries into a shared object, so
+# their code is position-independent whenever the module may be built.
+option(ASIP_BUILD_PYTHON
+       "Build the Python module (python/) when pybind11, python3 and numpy are found" ON)
+if(ASIP_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -121,6 +129,10 @@ endif()
 if(ASIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ASIP_BUILD_PYTHON)
+  add_subdirectory(python)  # `import asip` and its pytest suite
 endif()
 
 option(ASIP_BUILD_VIEWER "Embed the 3D viewer (three.js from viewer/node_modules)" ON)
