@@ -35,7 +35,7 @@ def main():
               f"coverage {100 * plan.coverage:.2f} %, {plan.n_viewpoints} viewpoints")
 
     fig, ax = plt.subplots(figsize=(5, 3.5))
-    ax.plot([r[1] for r in rows], [100 * r[2] for r in rows], "o-")
+    ax.plot([r[1] for r in rows], [100 * r[2] for r in rows], "o")
     for standoff, length, coverage, _ in rows:
         ax.annotate(f"{standoff:g} m", (length, 100 * coverage), textcoords="offset points",
                     xytext=(4, 4), fontsize=8)
