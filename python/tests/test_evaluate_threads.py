@@ -1,9 +1,13 @@
 """evaluate() gives the numbers of `asip evaluate --json`; plan(), simulate() and evaluate()
 release the GIL, and flights run in two threads at once equal the same flights run alone."""
 import json
+import sys
+import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import asip
 
@@ -76,3 +80,36 @@ def test_two_plans_in_two_threads_equal_the_plans_alone(small_scene):
     for a, b in zip(alone, together):
         assert np.array_equal(a.viewpoints, b.viewpoints)
         assert a.coverage == b.coverage
+
+
+@pytest.mark.parametrize("call", ["plan", "simulate", "evaluate"])
+def test_the_gil_is_released_while_computing(small_scene, small_plan, call):
+    """With the interpreter's switch interval far longer than the call, the main thread runs
+    during the call only if the call releases the GIL: a worker that holds it from setting
+    `started` to setting `done` leaves the main thread nothing to count."""
+    work = {
+        "plan": lambda: asip.plan(small_scene),
+        "simulate": lambda: asip.simulate(small_scene, small_plan, {"max_viewpoints": 2}),
+        "evaluate": lambda: asip.evaluate(small_scene, small_plan),
+    }[call]
+    state = {"done": False, "seen_running": 0}
+    started = threading.Event()
+
+    def worker():
+        started.set()
+        work()
+        state["done"] = True
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        thread = threading.Thread(target=worker)
+        thread.start()
+        started.wait()
+        while not state["done"]:
+            state["seen_running"] += 1
+            time.sleep(0.001)  # gives the GIL back, so the worker can finish
+        thread.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert state["seen_running"] > 0
