@@ -36,8 +36,12 @@ endif()
 # their code is position-independent whenever the module may be built.
 option(ASIP_BUILD_PYTHON
        "Build the Python module (python/) when pybind11, python3 and numpy are found" ON)
+# -fno-semantic-interposition lets the compiler inline and optimise across the libraries'
+# functions as it does in position-dependent code (-fPIC alone assumes any of them may be
+# replaced when the shared object loads, and plans about a fifth slower).
 if(ASIP_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
