@@ -54,14 +54,16 @@ void DistanceTransform1d(const double* f, int n, double* d, int* v, double* z) {
 
 DistanceField::DistanceField(const DistanceFieldOptions& options) : options_(options) {}
 
-// Squared distance to the nearest site, in voxels squared, separably along x, then y, then z.
-void DistanceField::Transform(const std::vector<uint8_t>& site, std::vector<float>* sq) const {
-  const int nx = n_.x(), ny = n_.y(), nz = n_.z();
+void SquaredEdt(const std::vector<uint8_t>& site, const Vec3i& n, std::vector<float>* sq,
+                EdtScratch* scratch) {
+  const int nx = n.x(), ny = n.y(), nz = n.z();
   const int longest = std::max({nx, ny, nz});
-  f_.resize(longest);
-  d_.resize(longest);
-  z_.resize(longest + 1);
-  v_.resize(longest);
+  std::vector<double>& f = scratch->f;
+  std::vector<double>& d = scratch->d;
+  f.resize(longest);
+  d.resize(longest);
+  scratch->z.resize(longest + 1);
+  scratch->v.resize(longest);
   std::vector<float>& g = *sq;
   g.resize(site.size());
   const float inf = std::numeric_limits<float>::infinity();
@@ -87,9 +89,9 @@ void DistanceField::Transform(const std::vector<uint8_t>& site, std::vector<floa
     for (int b = 0; b < count_b; ++b) {
       for (int a = 0; a < count_a; ++a) {
         const size_t base = a * stride_a + b * stride_b;
-        for (int q = 0; q < len; ++q) f_[q] = g[base + q * stride];
-        DistanceTransform1d(f_.data(), len, d_.data(), v_.data(), z_.data());
-        for (int q = 0; q < len; ++q) g[base + q * stride] = static_cast<float>(d_[q]);
+        for (int q = 0; q < len; ++q) f[q] = g[base + q * stride];
+        DistanceTransform1d(f.data(), len, d.data(), scratch->v.data(), scratch->z.data());
+        for (int q = 0; q < len; ++q) g[base + q * stride] = static_cast<float>(d[q]);
       }
     }
   };
@@ -129,8 +131,8 @@ void DistanceField::Update(const VoxelMap& map, const Vec3& centre) {
   }
   std::vector<float>& out = g_;
   std::vector<float>& in = in_;
-  Transform(occupied, &out);
-  Transform(free, &in);
+  SquaredEdt(occupied, n_, &out, &scratch_);
+  SquaredEdt(free, n_, &in, &scratch_);
   dist_.resize(count);
   const float cap = static_cast<float>(max_distance_);
   for (size_t j = 0; j < count; ++j) {
@@ -159,33 +161,8 @@ double DistanceField::Distance(const Vec3& p, Vec3* gradient) const {
   if (gradient) gradient->setZero();
   if (!InWindow(p)) return max_distance_;
   const Vec3 u = p / res_ - Vec3::Constant(0.5) - lo_.cast<double>();
-  int i0[3], i1[3];
-  double f[3];
-  for (int k = 0; k < 3; ++k) {
-    i0[k] = std::clamp(static_cast<int>(std::floor(u[k])), 0, std::max(n_[k] - 2, 0));
-    i1[k] = std::min(i0[k] + 1, n_[k] - 1);
-    f[k] = std::clamp(u[k] - i0[k], 0.0, 1.0);
-  }
-  double v[2][2][2];
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c)
-        v[a][b][c] = At(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2]);
-  const double fx = f[0], fy = f[1], fz = f[2];
-  auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
-  const double c00 = lerp(v[0][0][0], v[1][0][0], fx), c10 = lerp(v[0][1][0], v[1][1][0], fx);
-  const double c01 = lerp(v[0][0][1], v[1][0][1], fx), c11 = lerp(v[0][1][1], v[1][1][1], fx);
-  const double c0 = lerp(c00, c10, fy), c1 = lerp(c01, c11, fy);
-  if (gradient) {
-    const double dx = (1 - fy) * (1 - fz) * (v[1][0][0] - v[0][0][0]) +
-                      fy * (1 - fz) * (v[1][1][0] - v[0][1][0]) +
-                      (1 - fy) * fz * (v[1][0][1] - v[0][0][1]) +
-                      fy * fz * (v[1][1][1] - v[0][1][1]);
-    const double dy = (1 - fz) * (c10 - c00) + fz * (c11 - c01);
-    const double dz = c1 - c0;
-    *gradient = Vec3(dx, dy, dz) / res_;
-  }
-  return lerp(c0, c1, fz);
+  return Trilinear(
+      u, n_, res_, [this](int x, int y, int z) { return At(x, y, z); }, gradient);
 }
 
 }  // namespace asip

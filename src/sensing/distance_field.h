@@ -2,11 +2,30 @@
 // (exact EDT, Felzenszwalb-Huttenlocher, separable in x, y, z), with trilinear queries.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sensing/voxel_map.h"
 
 namespace asip {
+
+/// Squared distances (in voxel units) from each of n samples to the nearest site (f[q] = 0)
+/// along one line; f[q] = +infinity marks a non-site. The exact 1D transform of a sampled
+/// function (Felzenszwalb and Huttenlocher 2012): d[q] = min_p (q - p)^2 + f[p].
+void DistanceTransform1d(const double* f, int n, double* d, int* v, double* z);
+
+/// Line buffers of SquaredEdt, kept by callers between transforms.
+struct EdtScratch {
+  std::vector<double> f, d, z;
+  std::vector<int> v;
+};
+
+/// Squared Euclidean distance (voxels squared) from every voxel of an n.x() x n.y() x n.z()
+/// box (x fastest) to the nearest voxel with site != 0, separably along x, then y, then z;
+/// +infinity where the box has no site. Every value is an integer, exact in float.
+void SquaredEdt(const std::vector<uint8_t>& site, const Vec3i& n, std::vector<float>* sq,
+                EdtScratch* scratch);
 
 struct DistanceFieldOptions {
   Vec3 half_extent_m = Vec3(4.0, 4.0, 2.0);  ///< half size of the window around its centre, m
@@ -48,7 +67,6 @@ class DistanceField {
     return dist_[static_cast<size_t>(x) +
                  static_cast<size_t>(n_.x()) * (y + static_cast<size_t>(n_.y()) * z)];
   }
-  void Transform(const std::vector<uint8_t>& site, std::vector<float>* sq) const;
 
   DistanceFieldOptions options_;
   double res_ = 0.1;
@@ -57,15 +75,43 @@ class DistanceField {
   double max_distance_ = 0.0;
   std::vector<float> dist_;
   // Scratch buffers kept between updates.
-  mutable std::vector<double> f_, d_, z_;
-  mutable std::vector<int> v_;
-  mutable std::vector<float> g_, in_;
+  EdtScratch scratch_;
+  std::vector<float> g_, in_;
   std::vector<uint8_t> occupied_, free_;
 };
 
-/// Squared distances (in voxel units) from each of n samples to the nearest site (f[q] = 0)
-/// along one line; f[q] = +infinity marks a non-site. The exact 1D transform of a sampled
-/// function (Felzenszwalb and Huttenlocher 2012): d[q] = min_p (q - p)^2 + f[p].
-void DistanceTransform1d(const double* f, int n, double* d, int* v, double* z);
+/// Trilinear interpolation at u (in voxel-centre units of a box of n voxels, clamped to the
+/// box) of the values at(x, y, z), x, y, z local to the box, of voxels of side res, with its
+/// gradient (1/m times the value's unit) when requested.
+template <typename At>
+double Trilinear(const Vec3& u, const Vec3i& n, double res, const At& at, Vec3* gradient) {
+  int i0[3], i1[3];
+  double f[3];
+  for (int k = 0; k < 3; ++k) {
+    i0[k] = std::clamp(static_cast<int>(std::floor(u[k])), 0, std::max(n[k] - 2, 0));
+    i1[k] = std::min(i0[k] + 1, n[k] - 1);
+    f[k] = std::clamp(u[k] - i0[k], 0.0, 1.0);
+  }
+  double v[2][2][2];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c)
+        v[a][b][c] = at(a ? i1[0] : i0[0], b ? i1[1] : i0[1], c ? i1[2] : i0[2]);
+  const double fx = f[0], fy = f[1], fz = f[2];
+  auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+  const double c00 = lerp(v[0][0][0], v[1][0][0], fx), c10 = lerp(v[0][1][0], v[1][1][0], fx);
+  const double c01 = lerp(v[0][0][1], v[1][0][1], fx), c11 = lerp(v[0][1][1], v[1][1][1], fx);
+  const double c0 = lerp(c00, c10, fy), c1 = lerp(c01, c11, fy);
+  if (gradient) {
+    const double dx = (1 - fy) * (1 - fz) * (v[1][0][0] - v[0][0][0]) +
+                      fy * (1 - fz) * (v[1][1][0] - v[0][1][0]) +
+                      (1 - fy) * fz * (v[1][0][1] - v[0][0][1]) +
+                      fy * fz * (v[1][1][1] - v[0][1][1]);
+    const double dy = (1 - fz) * (c10 - c00) + fz * (c11 - c01);
+    const double dz = c1 - c0;
+    *gradient = Vec3(dx, dy, dz) / res;
+  }
+  return lerp(c0, c1, fz);
+}
 
 }  // namespace asip

@@ -144,8 +144,33 @@ float VoxelMap::LogOddsAt(const Vec3i& index) const {
 void VoxelMap::SetLogOdds(const Vec3i& index, float log_odds) {
   if (!Contains(index)) return;
   const size_t li = Linear(index - lo_);
+  const VoxelState before = StateOfLinear(li);
   log_odds_[li] = std::clamp(log_odds, l_min_, l_max_);
   flags_[li] = kObserved;
+  NoteChange(li, before);
+}
+
+void VoxelMap::NoteChange(size_t li, VoxelState before) {
+  if (StateOfLinear(li) == before) return;
+  if (change_log_.size() >= kChangeLogMax) {
+    const size_t drop = kChangeLogMax / 2;
+    change_log_.erase(change_log_.begin(), change_log_.begin() + drop);
+    change_start_ += drop;
+  }
+  change_log_.push_back(static_cast<uint32_t>(li));  // max_voxels < 2^32
+}
+
+bool VoxelMap::ChangesSince(uint64_t from, std::vector<Vec3i>* out) const {
+  if (from < change_start_ || from > change_count()) return false;
+  const Vec3i& n = n_;
+  for (size_t k = from - change_start_; k < change_log_.size(); ++k) {
+    const size_t li = change_log_[k];
+    const int x = static_cast<int>(li % n.x());
+    const int y = static_cast<int>((li / n.x()) % n.y());
+    const int z = static_cast<int>(li / (static_cast<size_t>(n.x()) * n.y()));
+    out->push_back(lo_ + Vec3i(x, y, z));
+  }
+  return true;
 }
 
 int64_t VoxelMap::CountState(VoxelState state) const {
@@ -282,10 +307,12 @@ void VoxelMap::InsertRays(const Vec3& origin, const std::vector<Vec3>& points,
   }
   for (size_t li : touched_) {
     const uint8_t f = flags_[li];
+    const VoxelState before = StateOfLinear(li);
     const float u = (f & kMarkOccupied) ? l_hit_ : l_miss_;
     const float l = (f & kObserved) ? log_odds_[li] + u : u;
     log_odds_[li] = std::clamp(l, l_min_, l_max_);
     flags_[li] = kObserved;
+    NoteChange(li, before);
   }
   touched_.clear();
 }
@@ -303,8 +330,10 @@ void VoxelMap::SeedFromScene(const Scene& scene) {
         const double zc = (lo_.z() + z + 0.5) * res;
         if (solid || zc < 0.0 || zc > scene.wall_height) {
           const size_t li = Linear(Vec3i(x, y, z));
+          const VoxelState before = StateOfLinear(li);
           log_odds_[li] = l_max_;
           flags_[li] = kObserved;
+          NoteChange(li, before);
         }
       }
     }

@@ -97,6 +97,15 @@ class VoxelMap {
   int64_t voxel_count() const { return static_cast<int64_t>(n_.x()) * n_.y() * n_.z(); }
   int64_t CountState(VoxelState state) const;
 
+  /// Number of voxel state changes (unknown, free, occupied) recorded since construction.
+  uint64_t change_count() const { return change_start_ + change_log_.size(); }
+  /// Appends to out the global indices of the voxels whose state changed since change number
+  /// `from` (a value change_count() returned), in order, possibly repeated. False (out
+  /// untouched) when the log no longer holds all of them: it keeps at most kChangeLogMax
+  /// entries, dropping the oldest half when full, so a reader that fell behind rebuilds.
+  bool ChangesSince(uint64_t from, std::vector<Vec3i>* out) const;
+  static constexpr size_t kChangeLogMax = size_t{1} << 18;
+
   float hit_log_odds() const { return l_hit_; }
   float miss_log_odds() const { return l_miss_; }
   float min_log_odds() const { return l_min_; }
@@ -110,6 +119,12 @@ class VoxelMap {
     return static_cast<size_t>(local.x()) +
            static_cast<size_t>(n_.x()) * (local.y() + static_cast<size_t>(n_.y()) * local.z());
   }
+  VoxelState StateOfLinear(size_t li) const {
+    if (!(flags_[li] & kObserved)) return VoxelState::kUnknown;
+    return log_odds_[li] >= l_occ_ ? VoxelState::kOccupied : VoxelState::kFree;
+  }
+  // Records voxel li in the change log when its state differs from `before`.
+  void NoteChange(size_t li, VoxelState before);
   template <typename Visit>
   void Walk(const Vec3& a, const Vec3& b, bool include_end, Visit&& visit) const;
 
@@ -119,8 +134,10 @@ class VoxelMap {
   Vec3i n_ = Vec3i::Zero();
   float l_hit_ = 0, l_miss_ = 0, l_min_ = 0, l_max_ = 0, l_occ_ = 0;
   std::vector<float> log_odds_;
-  std::vector<uint8_t> flags_;   // bit 0: observed; bits 1-2: marks of the scan being inserted
-  std::vector<size_t> touched_;  // voxels marked by the scan being inserted
+  std::vector<uint8_t> flags_;        // bit 0: observed; bits 1-2: marks of the scan being inserted
+  std::vector<size_t> touched_;       // voxels marked by the scan being inserted
+  std::vector<uint32_t> change_log_;  // linear indices of the last state changes
+  uint64_t change_start_ = 0;         // change number of change_log_[0]
 };
 
 /// A map covering the scene's boundary with margin_m on each side, from one voxel below the

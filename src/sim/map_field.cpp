@@ -8,25 +8,14 @@
 
 namespace asip {
 
-namespace {
-
-DistanceFieldOptions WindowOptions(const MapFieldOptions& o) {
-  DistanceFieldOptions d;
-  d.half_extent_m = o.window_half_extent_m;
-  d.unknown = UnknownAs::kFree;
-  d.outside_map_occupied = false;
-  return d;
-}
-
-}  // namespace
-
 VoxelMapField::VoxelMapField(const Scene& reference, const VoxelMap& map,
                              const MapFieldOptions& options)
     : map_(map),
       solids_(reference),
+      planar_(solids_, Xy(map.min_corner()), Xy(map.max_corner())),
       wall_height_(reference.wall_height),
       options_(options),
-      edt_(WindowOptions(options)) {}
+      sdf_(UnknownAs::kFree) {}
 
 bool VoxelMapField::IsSurfaceVoxel(const Vec3i& index) const {
   static const Vec3i kSteps[6] = {Vec3i(1, 0, 0),  Vec3i(-1, 0, 0), Vec3i(0, 1, 0),
@@ -37,41 +26,81 @@ bool VoxelMapField::IsSurfaceVoxel(const Vec3i& index) const {
   return false;
 }
 
-void VoxelMapField::Update(const Vec3& centre) {
-  edt_.Update(map_, centre);
+std::vector<uint32_t>& VoxelMapField::BucketOf(const Vec3i& index) {
+  const Vec3i b = (index - map_.lo()) / bucket_voxels_;
+  return buckets_[b.x() +
+                  static_cast<size_t>(nb_.x()) * (b.y() + static_cast<size_t>(nb_.y()) * b.z())];
+}
+
+void VoxelMapField::RebuildBuckets() {
   const double res = map_.resolution();
-  const Vec3i lo = edt_.lo();
-  const Vec3i n = edt_.size();
-  covered_lo_ = lo.cast<double>() * res;
-  covered_hi_ = (lo + n).cast<double>() * res;
-  bucket_lo_ = covered_lo_;
-  const double b = options_.bucket_m;
-  for (int k = 0; k < 3; ++k) {
-    nb_[k] = std::max(1, static_cast<int>(std::ceil((covered_hi_[k] - covered_lo_[k]) / b)));
-  }
+  bucket_voxels_ = std::max(1, static_cast<int>(std::lround(options_.bucket_m / res)));
+  const Vec3i n = map_.size();
+  for (int k = 0; k < 3; ++k) nb_[k] = std::max(1, (n[k] + bucket_voxels_ - 1) / bucket_voxels_);
   buckets_.assign(static_cast<size_t>(nb_.x()) * nb_.y() * nb_.z(), {});
+  surface_.assign(static_cast<size_t>(n.x()) * n.y() * n.z(), 0);
+  uint32_t li = 0;
   for (int z = 0; z < n.z(); ++z) {
     for (int y = 0; y < n.y(); ++y) {
-      for (int x = 0; x < n.x(); ++x) {
-        const Vec3i idx = lo + Vec3i(x, y, z);
+      for (int x = 0; x < n.x(); ++x, ++li) {
+        const Vec3i idx = map_.lo() + Vec3i(x, y, z);
         if (map_.StateAt(idx) != VoxelState::kOccupied || !IsSurfaceVoxel(idx)) continue;
-        const Vec3 c = map_.CenterOf(idx);
-        Eigen::Vector3i bi = ((c - bucket_lo_) / b).array().floor().cast<int>();
-        bi = bi.cwiseMax(0).cwiseMin(nb_ - Eigen::Vector3i::Ones());
-        buckets_[bi.x() +
-                 static_cast<size_t>(nb_.x()) * (bi.y() + static_cast<size_t>(nb_.y()) * bi.z())]
-            .push_back(c);
+        surface_[li] = 1;
+        BucketOf(idx).push_back(li);  // in ascending order
       }
     }
   }
 }
 
+void VoxelMapField::RefreshSurface(const Vec3i& index) {
+  if (!map_.Contains(index)) return;
+  const Vec3i c = index - map_.lo();
+  const uint32_t li =
+      static_cast<uint32_t>(c.x() + static_cast<size_t>(map_.size().x()) *
+                                        (c.y() + static_cast<size_t>(map_.size().y()) * c.z()));
+  const bool surface = map_.StateAt(index) == VoxelState::kOccupied && IsSurfaceVoxel(index);
+  if (surface == static_cast<bool>(surface_[li])) return;
+  surface_[li] = surface;
+  std::vector<uint32_t>& bucket = BucketOf(index);
+  const auto at = std::lower_bound(bucket.begin(), bucket.end(), li);
+  if (surface) {
+    bucket.insert(at, li);
+  } else {
+    bucket.erase(at);
+  }
+}
+
+void VoxelMapField::Update(const Vec3& centre) {
+  sdf_.Update(map_);
+  if (sdf_.rebuilt()) {
+    RebuildBuckets();
+  } else {
+    static const Vec3i kAround[7] = {Vec3i(0, 0, 0), Vec3i(1, 0, 0),  Vec3i(-1, 0, 0),
+                                     Vec3i(0, 1, 0), Vec3i(0, -1, 0), Vec3i(0, 0, 1),
+                                     Vec3i(0, 0, -1)};
+    for (const Vec3i& v : sdf_.flipped()) {
+      for (const Vec3i& s : kAround) RefreshSurface(v + s);
+    }
+  }
+  // The window of a DistanceField of this half extent, clipped to the grid.
+  const double res = map_.resolution();
+  const Vec3i half = (options_.window_half_extent_m / res).array().round().cast<int>().max(0);
+  const Vec3i lo = (map_.IndexOf(centre) - half).cwiseMax(map_.lo());
+  const Vec3i hi = (map_.IndexOf(centre) + half).cwiseMin(map_.lo() + map_.size() - Vec3i::Ones());
+  window_lo_ = lo;
+  window_n_ = (hi - lo + Vec3i::Ones()).cwiseMax(0);
+}
+
+bool VoxelMapField::InWindow(const Vec3& p) const {
+  if ((window_n_.array() <= 0).any()) return false;
+  const Vec3 u = p / map_.resolution() - Vec3::Constant(0.5) - window_lo_.cast<double>();
+  return (u.array() >= 0.0).all() &&
+         (u.array() <= (window_n_ - Vec3i::Ones()).cast<double>().array()).all();
+}
+
 double VoxelMapField::ReferenceDistance(const Vec3& p, Vec3* gradient) const {
   const Vec2 xy = Xy(p);
-  auto planar = [&](const Vec2& q) {
-    const double c = solids_.Clearance(q);
-    return solids_.InsideSolid(q) ? -c : c;
-  };
+  auto planar = [&](const Vec2& q) { return planar_.Signed(q); };
   const double d_wall = planar(xy);
   const double d_floor = p.z();
   const double d_ceiling = wall_height_ - p.z();
@@ -94,12 +123,19 @@ double VoxelMapField::ReferenceDistance(const Vec3& p, Vec3* gradient) const {
 double VoxelMapField::Distance(const Vec3& p, Vec3* gradient) const {
   Vec3 g_ref;
   const double d_ref = ReferenceDistance(p, gradient ? &g_ref : nullptr);
-  if (edt_.size().x() == 0 || !edt_.InWindow(p)) {
+  if (!InWindow(p)) {
     if (gradient) *gradient = g_ref;
     return d_ref;
   }
+  // Interpolated in the window's own coordinates, as a DistanceField over it would.
+  const double res = map_.resolution();
+  const Vec3 u = p / res - Vec3::Constant(0.5) - window_lo_.cast<double>();
+  const Vec3i o = window_lo_ - sdf_.lo();
   Vec3 g_win;
-  const double d_win = edt_.Distance(p, gradient ? &g_win : nullptr);
+  const double d_win = Trilinear(
+      u, window_n_, res,
+      [&](int x, int y, int z) { return sdf_.At(o.x() + x, o.y() + y, o.z() + z); },
+      gradient ? &g_win : nullptr);
   if (d_win < d_ref) {
     if (gradient) *gradient = g_win;
     return d_win;
@@ -108,52 +144,27 @@ double VoxelMapField::Distance(const Vec3& p, Vec3* gradient) const {
   return d_ref;
 }
 
-bool VoxelMapField::BucketsCover(const Vec3& p, double radius) const {
-  if (buckets_.empty()) return false;
-  for (int k = 0; k < 3; ++k) {
-    if (p[k] - radius < covered_lo_[k] || p[k] + radius > covered_hi_[k]) return false;
-  }
-  return true;
-}
-
-void VoxelMapField::ScanVoxels(const Vec3& p, double radius, std::vector<Vec3>* out) const {
-  const Vec3i lo = map_.IndexOf(p - Vec3::Constant(radius));
-  const Vec3i hi = map_.IndexOf(p + Vec3::Constant(radius));
-  const double r2 = radius * radius;
-  for (int z = lo.z(); z <= hi.z(); ++z) {
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const Vec3i idx(x, y, z);
-        if (map_.StateAt(idx) != VoxelState::kOccupied) continue;
-        const Vec3 c = map_.CenterOf(idx);
-        if ((c - p).squaredNorm() <= r2 && IsSurfaceVoxel(idx)) out->push_back(c);
-      }
-    }
-  }
-}
-
 std::vector<Vec3> VoxelMapField::OccupiedNear(const Vec3& p, double radius) const {
   std::vector<Vec3> out;
-  if (!BucketsCover(p, radius)) {
-    ScanVoxels(p, radius, &out);
-    return out;
-  }
-  const double b = options_.bucket_m;
-  const Eigen::Vector3i lo =
-      ((p - Vec3::Constant(radius) - bucket_lo_) / b).array().floor().cast<int>().max(0).matrix();
-  const Eigen::Vector3i hi = ((p + Vec3::Constant(radius) - bucket_lo_) / b)
-                                 .array()
-                                 .floor()
-                                 .cast<int>()
-                                 .min((nb_ - Eigen::Vector3i::Ones()).array())
-                                 .matrix();
+  if (buckets_.empty()) return out;
+  const Vec3i n = map_.size();
+  const Vec3i lo =
+      ((map_.IndexOf(p - Vec3::Constant(radius)) - map_.lo()).cwiseMax(0)) / bucket_voxels_;
+  const Vec3i hi =
+      ((map_.IndexOf(p + Vec3::Constant(radius)) - map_.lo()).cwiseMin(n - Vec3i::Ones())) /
+      bucket_voxels_;
   const double r2 = radius * radius;
+  const size_t nxy = static_cast<size_t>(n.x()) * n.y();
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const auto& bucket =
             buckets_[x + static_cast<size_t>(nb_.x()) * (y + static_cast<size_t>(nb_.y()) * z)];
-        for (const Vec3& c : bucket) {
+        for (const uint32_t li : bucket) {
+          const Vec3i idx =
+              map_.lo() + Vec3i(static_cast<int>(li % n.x()),
+                                static_cast<int>((li / n.x()) % n.y()), static_cast<int>(li / nxy));
+          const Vec3 c = map_.CenterOf(idx);
           if ((c - p).squaredNorm() <= r2) out.push_back(c);
         }
       }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -221,6 +222,37 @@ TEST(VoxelMap, RefusesAbsurdExtentsAndBadOptionsClearly) {
   EXPECT_THROW(VoxelMap(Vec3(0, 0, 0), Vec3(-1, 1, 1)), std::invalid_argument);
   VoxelMap small = SmallMap();
   EXPECT_THROW(small.InsertRays(Vec3(1, 1, 1), {Vec3(2, 2, 2)}, {}), std::invalid_argument);
+}
+
+TEST(VoxelMap, ChangeLogListsStateChangesInOrder) {
+  VoxelMap m = SmallMap();
+  const uint64_t start = m.change_count();
+  m.SetLogOdds(Vec3i(1, 2, 3), 2.0f);   // unknown -> occupied
+  m.SetLogOdds(Vec3i(1, 2, 3), 3.0f);   // still occupied: not listed
+  m.SetLogOdds(Vec3i(4, 5, 6), -1.0f);  // unknown -> free
+  m.SetLogOdds(Vec3i(1, 2, 3), -1.0f);  // occupied -> free
+  m.SetLogOdds(Vec3i(-1, 0, 0), 2.0f);  // outside the grid: ignored
+  std::vector<Vec3i> changes;
+  ASSERT_TRUE(m.ChangesSince(start, &changes));
+  EXPECT_EQ(changes, (std::vector<Vec3i>{Vec3i(1, 2, 3), Vec3i(4, 5, 6), Vec3i(1, 2, 3)}));
+  EXPECT_EQ(m.change_count(), start + 3);
+  // A scan: the pass-throughs become free and the return occupied, each listed once.
+  const uint64_t before_scan = m.change_count();
+  m.InsertRays(Vec3(0.05, 0.05, 0.05), {Vec3(0.35, 0.05, 0.05)}, {1});
+  changes.clear();
+  ASSERT_TRUE(m.ChangesSince(before_scan, &changes));
+  EXPECT_EQ(changes.size(), 4u);  // voxels x = 0, 1, 2 free, x = 3 occupied
+  EXPECT_TRUE(std::find(changes.begin(), changes.end(), Vec3i(3, 0, 0)) != changes.end());
+  // The log keeps kChangeLogMax entries at most: older positions are refused.
+  for (size_t i = 0; i < VoxelMap::kChangeLogMax; ++i) {
+    m.SetLogOdds(Vec3i(7, 7, 7), (i % 2) ? -1.0f : 2.0f);
+  }
+  changes.clear();
+  EXPECT_FALSE(m.ChangesSince(start, &changes));
+  EXPECT_TRUE(changes.empty());
+  EXPECT_TRUE(m.ChangesSince(m.change_count() - 10, &changes));
+  EXPECT_EQ(changes.size(), 10u);
+  EXPECT_FALSE(m.ChangesSince(m.change_count() + 1, &changes));
 }
 
 }  // namespace
