@@ -9,8 +9,8 @@ namespace asip {
 namespace {
 
 // The search's slack: twice the largest distance from a voxel centre to a segment crossing the
-// voxel (sqrt(3)/2), with room for rounding [voxels].
-constexpr double kSlack = 1.7320508075688772 + 1e-6;
+// voxel (sqrt(3)/2), with room for the single-precision rounding of the test [voxels].
+constexpr float kSlack = 1.7320508f + 1e-3f;
 
 int Norm2(int dx, int dy, int dz) { return dx * dx + dy * dy + dz * dz; }
 
@@ -97,8 +97,7 @@ void IncrementalDistanceField::Search(const Cell& from, uint8_t site_occ, Visit&
     const Cell p = queue_[head];
     const size_t li = Linear(p);
     const int r2 = Norm2(p.x - from.x, p.y - from.y, p.z - from.z);
-    const double d = std::sqrt(static_cast<double>(Sq(li, site_occ)));
-    if (std::sqrt(static_cast<double>(r2)) - d > kSlack) continue;
+    if (std::sqrt(static_cast<float>(r2)) - std::sqrt(Sq(li, site_occ)) > kSlack) continue;
     visit(p, li, r2);
     for (const auto& s : kSteps) {
       const Cell q{p.x + s[0], p.y + s[1], p.z + s[2]};

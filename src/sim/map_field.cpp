@@ -26,7 +26,7 @@ bool VoxelMapField::IsSurfaceVoxel(const Vec3i& index) const {
   return false;
 }
 
-std::vector<uint32_t>& VoxelMapField::BucketOf(const Vec3i& index) {
+std::vector<VoxelMapField::Surface>& VoxelMapField::BucketOf(const Vec3i& index) {
   const Vec3i b = (index - map_.lo()) / bucket_voxels_;
   return buckets_[b.x() +
                   static_cast<size_t>(nb_.x()) * (b.y() + static_cast<size_t>(nb_.y()) * b.z())];
@@ -46,7 +46,7 @@ void VoxelMapField::RebuildBuckets() {
         const Vec3i idx = map_.lo() + Vec3i(x, y, z);
         if (map_.StateAt(idx) != VoxelState::kOccupied || !IsSurfaceVoxel(idx)) continue;
         surface_[li] = 1;
-        BucketOf(idx).push_back(li);  // in ascending order
+        BucketOf(idx).push_back({li, map_.CenterOf(idx)});  // in ascending order
       }
     }
   }
@@ -61,10 +61,11 @@ void VoxelMapField::RefreshSurface(const Vec3i& index) {
   const bool surface = map_.StateAt(index) == VoxelState::kOccupied && IsSurfaceVoxel(index);
   if (surface == static_cast<bool>(surface_[li])) return;
   surface_[li] = surface;
-  std::vector<uint32_t>& bucket = BucketOf(index);
-  const auto at = std::lower_bound(bucket.begin(), bucket.end(), li);
+  std::vector<Surface>& bucket = BucketOf(index);
+  const Surface entry{li, map_.CenterOf(index)};
+  const auto at = std::lower_bound(bucket.begin(), bucket.end(), entry);
   if (surface) {
-    bucket.insert(at, li);
+    bucket.insert(at, entry);
   } else {
     bucket.erase(at);
   }
@@ -154,18 +155,13 @@ std::vector<Vec3> VoxelMapField::OccupiedNear(const Vec3& p, double radius) cons
       ((map_.IndexOf(p + Vec3::Constant(radius)) - map_.lo()).cwiseMin(n - Vec3i::Ones())) /
       bucket_voxels_;
   const double r2 = radius * radius;
-  const size_t nxy = static_cast<size_t>(n.x()) * n.y();
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const auto& bucket =
             buckets_[x + static_cast<size_t>(nb_.x()) * (y + static_cast<size_t>(nb_.y()) * z)];
-        for (const uint32_t li : bucket) {
-          const Vec3i idx =
-              map_.lo() + Vec3i(static_cast<int>(li % n.x()),
-                                static_cast<int>((li / n.x()) % n.y()), static_cast<int>(li / nxy));
-          const Vec3 c = map_.CenterOf(idx);
-          if ((c - p).squaredNorm() <= r2) out.push_back(c);
+        for (const Surface& s : bucket) {
+          if ((s.centre - p).squaredNorm() <= r2) out.push_back(s.centre);
         }
       }
     }

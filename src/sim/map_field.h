@@ -53,7 +53,12 @@ class VoxelMapField : public CollisionField {
   void RebuildBuckets();
   // Puts voxel `index` into its bucket or takes it out as it is a surface voxel or not.
   void RefreshSurface(const Vec3i& index);
-  std::vector<uint32_t>& BucketOf(const Vec3i& index);
+  struct Surface {
+    uint32_t index;  // map-local linear index: the order within a bucket
+    Vec3 centre;
+    bool operator<(const Surface& o) const { return index < o.index; }
+  };
+  std::vector<Surface>& BucketOf(const Vec3i& index);
 
   const VoxelMap& map_;
   Solids solids_;
@@ -65,7 +70,7 @@ class VoxelMapField : public CollisionField {
   Vec3i window_n_ = Vec3i::Zero();   // its size in voxels (zero before the first Update)
   int bucket_voxels_ = 5;            // bucket side [voxels]
   Eigen::Vector3i nb_ = Eigen::Vector3i::Zero();  // buckets along x, y, z from the map's corner
-  std::vector<std::vector<uint32_t>> buckets_;    // map-local linear indices, ascending
+  std::vector<std::vector<Surface>> buckets_;     // ascending index
   std::vector<uint8_t> surface_;                  // per map voxel: in its bucket
 };
 
