@@ -6,6 +6,7 @@
 
 #include "sensing/depth_camera.h"
 #include "sensing/distance_field.h"
+#include "sensing/incremental_distance_field.h"
 #include "sensing/voxel_map.h"
 #include "world/generator.h"
 
@@ -99,6 +100,34 @@ void BM_DistanceFieldUpdate(benchmark::State& state) {
       static_cast<double>(df.size().x()) * df.size().y() * df.size().z();
 }
 BENCHMARK(BM_DistanceFieldUpdate)->Unit(benchmark::kMillisecond);
+
+// The whole map's field kept up to date: per iteration, a 2 x 2 x 2 voxel block of returns
+// appears (a new obstacle's corner, as the live map's dilated returns do) and the field applies
+// it; the block is removed again outside the timing, so every iteration flips 8 voxels each way.
+void BM_IncrementalDistanceFieldFlips(benchmark::State& state) {
+  const World& w = BenchWorld();
+  VoxelMap map = MakeSceneMap(w.scene);
+  map.SeedFromScene(w.scene);
+  map.InsertScan(SimulateLidar(w.caster, w.pose, BenchLidar()));
+  IncrementalDistanceField field;
+  field.Update(map);
+  const Vec3i at = map.IndexOf(w.pose.p + Vec3(1.0, 0.5, -0.3));
+  auto set = [&](float l) {
+    for (int z = 0; z < 2; ++z)
+      for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) map.SetLogOdds(at + Vec3i(x, y, z), l);
+  };
+  for (auto _ : state) {
+    set(map.max_log_odds());
+    field.Update(map);
+    state.PauseTiming();
+    set(map.min_log_odds());
+    field.Update(map);
+    state.ResumeTiming();
+  }
+  state.counters["map_voxels"] = static_cast<double>(map.voxel_count());
+}
+BENCHMARK(BM_IncrementalDistanceFieldFlips)->Unit(benchmark::kMicrosecond);
 
 // The reason the live map is not an octree: OctoMap's insertion of the same scan.
 void BM_OctomapInsertPointCloud14400(benchmark::State& state) {

@@ -64,7 +64,7 @@ void Run(const MissionArgs& a, bool soak) {
     PrintSoakTable(report, std::cout);
   } else {
     PrintMissionBenchTable(report, std::cout);
-    if (o.executions.size() > 1) PrintExecutionComparison(report, std::cout);
+    if (!o.executions.empty()) PrintExecutionComparison(report, std::cout);
   }
   if (!a.json.empty()) WriteFileAtomic(a.json, MissionBenchToJson(report, o).dump(2) + "\n");
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <ostream>
 #include <utility>
@@ -20,6 +21,14 @@ double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t h = v.size() / 2;
   return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// The q-quantile (0..1) of v, nearest rank; 0 for none.
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
 
 // One row of the table: the means over the config's missions flown in one mode.
@@ -109,8 +118,9 @@ void PrintExecutionComparison(const MissionBenchReport& report, std::ostream& ou
           *std::max_element(r.begin(), r.end()), r.size(), 100 * drop[config]);
     }
   }
-  out << fmt::format("plans made in motion: {}, median computation time {:.1f} ms\n",
-                     replan_times.size(), 1e3 * Median(replan_times));
+  out << fmt::format(
+      "plans made in motion: {}, median computation time {:.1f} ms, 95th percentile {:.1f} ms\n",
+      replan_times.size(), 1e3 * Median(replan_times), 1e3 * Quantile(replan_times, 0.95));
 }
 
 }  // namespace asip
