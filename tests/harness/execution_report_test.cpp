@@ -54,7 +54,9 @@ TEST(ExecutionComparison, RatiosAndCoverageDropByHand) {
                       "scenes, largest coverage drop 0.50 points"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("plans made in motion: 3, median computation time 20.0 ms"),
+  // Nearest rank: the 95th percentile of three is the largest.
+  EXPECT_NE(text.find("plans made in motion: 3, median computation time 20.0 ms, 95th "
+                      "percentile 30.0 ms"),
             std::string::npos)
       << text;
   // The clusters row: mean duration 125 s, speed 0.5 m/s, 2.5 x the 50 s limit.
