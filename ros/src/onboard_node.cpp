@@ -64,6 +64,7 @@ OnboardNode::OnboardNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const Onboar
   link_ = std::make_unique<LinkVehicle>(lo, this, [this](const Setpoint& sp) { Publish(sp); });
   const EvalOptions eval = EvalOptionsFromSettings(plan_.settings);
   camera_rate_hz_ = eval.camera_rate_hz;
+  camera_ = eval.camera;  // the plan's camera, as the flight logic uses it
   coverage_ = std::make_unique<CoverageSoFar>(scene_, eval);
   options_.observer = [this](const FlightProgress& p) { Observe(p); };
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
@@ -202,7 +203,7 @@ void OnboardNode::OnDepth(const sensor_msgs::Image& msg) {
   const std::optional<Eigen::Isometry3d> t = SensorToWorld(msg.header.frame_id, msg.header.stamp);
   if (!t) return;
   try {
-    const DepthCameraModel depth = DepthFromCamera(options_.camera);
+    const DepthCameraModel depth = DepthFromCamera(camera_);
     link_->OnScan(
         ScanFromDepthImage(msg, *k, *t, depth.range_min_m, depth.range_max_m, params_.depth_stride),
         ScanSink::Sensor::kDepth, msg.header.stamp.toSec());
@@ -303,7 +304,7 @@ void OnboardNode::PublishMarkers() {
     flown = flown_;
   }
   const double now = Now();
-  marker_pub_.publish(LiveMarkers(*coverage_, plan_, options_.camera, visited, skipped, voxels,
+  marker_pub_.publish(LiveMarkers(*coverage_, plan_, camera_, visited, skipped, voxels,
                                   options_.map.resolution_m, params_.frame, now));
   flown_pub_.publish(ToPath(flown, {}, params_.frame, now));
 }
@@ -315,7 +316,6 @@ void OnboardNode::Run() {
   if (!ros::ok()) return;
   SimResult r = FlyMission(scene_, plan_, options_, link_.get());
   link_->Finish();
-  done_ = true;
   OnStatusTimer(true);
   if (!params_.run_out.empty()) {
     FillRunMetrics(scene_, &r);

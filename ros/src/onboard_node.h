@@ -85,7 +85,6 @@ class OnboardNode : public LinkClock {
   std::mutex cov_mu_;
   int status_ticks_ = 0;
   std::atomic<bool> start_{false};
-  std::atomic<bool> done_{false};
   // What the observer saw, for the status and the markers.
   std::mutex mu_;
   int viewpoint_ = 0;
@@ -96,6 +95,7 @@ class OnboardNode : public LinkClock {
   std::vector<CameraPose> poses_;  // camera samples not yet in the coverage
   double pose_at_ = -1.0;
   double camera_rate_hz_ = 10.0;  // the evaluator's camera samples per second [Hz]
+  CameraModel camera_;            // the plan's inspection camera
   double flown_at_ = -1.0;
   std::vector<Vec3> flown_;
   std::optional<Intrinsics> depth_k_;
