@@ -9,17 +9,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "asip_sim");
   ros::NodeHandle nh, pnh("~");
   try {
-    asip::ros1::SimNodeParams p;
-    pnh.param("scene", p.scene, p.scene);
-    pnh.param("sim_config", p.sim_config, p.sim_config);
-    pnh.param("frame", p.frame, p.frame);
-    pnh.param("body_frame", p.body_frame, p.body_frame);
-    pnh.param("camera_frame", p.camera_frame, p.camera_frame);
-    pnh.param("failsafe_s", p.failsafe_s, p.failsafe_s);
-    pnh.param("odom_gap_start_s", p.odom_gap_start_s, p.odom_gap_start_s);
-    pnh.param("odom_gap_s", p.odom_gap_s, p.odom_gap_s);
-    if (p.scene.empty()) throw std::runtime_error("parameter ~scene is required");
-    asip::ros1::SimNode node(nh, p);
+    asip::ros1::SimNode node(nh, asip::ros1::ReadSimNodeParams(pnh));
     ros::AsyncSpinner spinner(1);
     spinner.start();
     node.Run();

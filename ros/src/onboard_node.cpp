@@ -49,7 +49,7 @@ OnboardParams ReadOnboardParams(ros::NodeHandle& pnh) {
   pnh.param("run_out", p.run_out, p.run_out);
   pnh.param("odom_timeout_s", p.odom_timeout_s, p.odom_timeout_s);
   pnh.param("cloud_timeout_s", p.cloud_timeout_s, p.cloud_timeout_s);
-  if (p.scene.empty()) throw std::runtime_error("asip_node: parameter ~scene is required");
+  if (p.scene.empty()) throw std::runtime_error("parameter ~scene is required");
   return p;
 }
 

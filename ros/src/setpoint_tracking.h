@@ -30,7 +30,6 @@ class SetpointTracker {
   /// The acceleration to apply at time now in state s, and the yaw to turn toward.
   Vec3 Acceleration(const VehicleState& s, double now) const;
   double yaw_goal(const VehicleState& s) const { return have_ ? yaw_ : s.yaw; }
-  bool active() const { return have_; }
 
  private:
   TrackingOptions o_;

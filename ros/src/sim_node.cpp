@@ -6,12 +6,27 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "config/sim_options_json.h"
 #include "formats/scene_json.h"
 
 namespace asip::ros1 {
+
+SimNodeParams ReadSimNodeParams(ros::NodeHandle& pnh) {
+  SimNodeParams p;
+  pnh.param("scene", p.scene, p.scene);
+  pnh.param("sim_config", p.sim_config, p.sim_config);
+  pnh.param("frame", p.frame, p.frame);
+  pnh.param("body_frame", p.body_frame, p.body_frame);
+  pnh.param("camera_frame", p.camera_frame, p.camera_frame);
+  pnh.param("failsafe_s", p.failsafe_s, p.failsafe_s);
+  pnh.param("odom_gap_start_s", p.odom_gap_start_s, p.odom_gap_start_s);
+  pnh.param("odom_gap_s", p.odom_gap_s, p.odom_gap_s);
+  if (p.scene.empty()) throw std::runtime_error("parameter ~scene is required");
+  return p;
+}
 
 SimNode::SimNode(ros::NodeHandle& nh, const SimNodeParams& params)
     : params_(params),

@@ -38,6 +38,9 @@ struct SimNodeParams {
   double odom_gap_s = 1.0;
 };
 
+/// The parameters from the private node handle (missing ones keep their defaults).
+SimNodeParams ReadSimNodeParams(ros::NodeHandle& pnh);
+
 class SimNode : public ScanSink {
  public:
   /// Reads the parameters and the files; throws InputError / std::runtime_error for bad ones.

@@ -29,8 +29,6 @@ class SimVehicle : public Vehicle {
   /// The least true clearance over all steps so far [m]; infinity before the first.
   double min_clearance_m() const { return min_clearance_; }
   const SimSensors& sensors() const { return sensors_; }
-  /// Physics steps so far.
-  int64_t steps() const { return step_; }
 
  private:
   const Scene& truth_;
