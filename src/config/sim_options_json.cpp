@@ -179,6 +179,15 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     Read(follow, "follow", "v_ref", 1e-3, 100.0, &c.follow.v_ref);
     Read(follow, "follow", "a_ref", 1e-3, 100.0, &c.follow.a_ref);
     ReadMap(j, &o.map);
+    const Json& repair = Section(j, "", "repair");
+    Read(repair, "repair", "enabled", 0, 1, &o.repair.enabled);
+    Read(repair, "repair", "max_per_viewpoint", 0, 100, &o.repair.max_per_viewpoint);
+    Read(repair, "repair", "min_cells", 1, 1e6, &o.repair.min_cells);
+    Read(repair, "repair", "track_hz", 1e-3, 1e3, &o.repair.track_hz);
+    Read(repair, "repair", "search_m", 1e-3, 100.0, &o.repair.search_m);
+    Read(repair, "repair", "step_m", 0.01, 10.0, &o.repair.step_m);
+    Read(repair, "repair", "clearance_m", 0.0, 10.0, &o.repair.clearance_m);
+    Read(repair, "repair", "ray_margin_m", 0.0, 10.0, &o.repair.ray_margin_m);
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));
   }

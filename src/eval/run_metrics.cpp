@@ -13,6 +13,7 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
   m.min_clearance_m = std::min(m.min_clearance_m, result->min_clearance_m);
   m.unreachable_viewpoints = static_cast<int>(result->unreachable.size());
   m.wall_time_s = result->wall_time_s;
+  m.replacement_viewpoints = static_cast<int>(result->replacements.size());
   const nlohmann::ordered_json unreachable = run.metrics.contains("unreachable_viewpoints")
                                                  ? run.metrics["unreachable_viewpoints"]
                                                  : nlohmann::ordered_json::array();
@@ -27,6 +28,9 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
   j["occluded_region_coverage"] = m.occluded_region_coverage;
   j["wall_time_s"] = m.wall_time_s;
   j["n_visits"] = m.n_visits;
+  j["replacement_viewpoints"] = result->replacements.size();
+  j["replacements"] = run.metrics.contains("replacements") ? run.metrics["replacements"]
+                                                           : nlohmann::ordered_json::array();
   j["sim"] = {{"mpc_solves", result->mpc_solves},
               {"mpc_braking", result->mpc_braking},
               {"replans", result->replans},

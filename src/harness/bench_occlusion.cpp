@@ -26,6 +26,9 @@ std::vector<ViewAdaptation> OcclusionModes() {
 SimOptions OcclusionSimOptions(const SimOptions& sim, ViewAdaptation mode) {
   SimOptions so = sim;
   so.view.adaptation = mode;
+  // The bench measures the view angle: coverage repair would replace the blocked views in
+  // every mode alike.
+  so.repair.enabled = false;
   return so;
 }
 

@@ -36,7 +36,7 @@ struct OcclusionBenchOptions {
 std::vector<ViewAdaptation> OcclusionModes();
 
 /// The simulator options a scenario is flown with in `mode` (one of OcclusionModes()): `sim`
-/// with its view adaptation set to `mode`, whatever the options ask for.
+/// with its view adaptation set to `mode`, whatever the options ask for, and coverage repair off.
 SimOptions OcclusionSimOptions(const SimOptions& sim, ViewAdaptation mode);
 
 struct OcclusionFlight {

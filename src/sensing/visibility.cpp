@@ -89,6 +89,21 @@ void VisibilityEvaluator::MarkSeen(const CameraPose& pose, std::vector<uint8_t>*
   ForEachSeen(pose, [&](size_t cell) { (*seen)[cell] = 1; });
 }
 
+bool VisibilityEvaluator::Sees(const CameraPose& pose, uint32_t cell) const {
+  const CellColumn& column = surface_.columns[surface_.ColumnOf(cell)];
+  const Vec2& n = surface_.faces[column.face].normal;
+  const Vec2 c = Xy(pose.p);
+  const Vec2 d = column.xy - c;
+  if (d.norm() > frustum_.range_max || n.dot(d) >= 0) return false;
+  const Vec3 q(column.xy.x(), column.xy.y(), surface_.row_z[surface_.RowOf(cell)]);
+  if (!InView(frustum_, pose, q, n)) return false;
+  const Vec2 end = column.xy + 1e-4 * n;
+  if (occluders_.WallsBlock(c, end)) return false;
+  std::vector<BoxCrossing> crossings;
+  occluders_.BoxCrossings(c, end, &crossings);
+  return crossings.empty() || !OcclusionIndex::CrossingsBlock(crossings, pose.p.z(), q.z());
+}
+
 double VisibilityEvaluator::SeenArea(const CameraPose& pose) const {
   double a = 0.0;
   ForEachSeen(pose, [&](size_t cell) { a += surface_.CellArea(cell); });

@@ -21,6 +21,8 @@ class VisibilityEvaluator {
   void SeenCells(const CameraPose& pose, std::vector<uint32_t>* out) const;
   /// Sets seen[i] = 1 for every cell seen from pose; seen has surface.cell_count() entries.
   void MarkSeen(const CameraPose& pose, std::vector<uint8_t>* seen) const;
+  /// Whether `cell` is seen from pose: the same test as SeenCells, for one cell.
+  bool Sees(const CameraPose& pose, uint32_t cell) const;
   /// Area (m^2) of the cells seen from pose.
   double SeenArea(const CameraPose& pose) const;
 

@@ -47,7 +47,7 @@ struct Flight::Chunk {
 };
 
 void Flight::ExtendChunk(const Route& route, size_t end, Chunk* c) const {
-  const std::vector<Viewpoint>& vps = *route.viewpoints;
+  const std::vector<Viewpoint>& vps = route.viewpoints;
   // Through the end of the cluster after the one of the chunk's last viewpoint.
   size_t to = c->end;
   for (int clusters = 0; clusters < 2 && to < end; ++clusters) {
@@ -60,14 +60,14 @@ void Flight::ExtendChunk(const Route& route, size_t end, Chunk* c) const {
   for (size_t i = c->end; i < to; ++i) {
     const std::vector<Vec3>& leg = route.legs[i];
     for (size_t k = 0; k + 1 < leg.size(); ++k) c->points.push_back({leg[k], -1, -1.0});
-    if (!skipped_[i]) c->points.push_back({vps[i].p, static_cast<int>(i), -1.0});
+    if (!Skipped(i)) c->points.push_back({vps[i].p, static_cast<int>(i), -1.0});
   }
   c->end = std::max(c->end, to);
 }
 
 bool Flight::PlanChunk(Chunk* c, bool in_motion) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Viewpoint>& vps = *route_vps_;
+  const std::vector<Viewpoint>& vps = route_->viewpoints;
   std::vector<Vec3> waypoints = {p_};
   std::vector<int> index;  // per waypoint after the first, its entry in c->points
   for (size_t k = 0; k < c->points.size(); ++k) {
@@ -116,22 +116,24 @@ bool Flight::PlanChunk(Chunk* c, bool in_motion) {
   return true;
 }
 
-bool Flight::SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable) {
+bool Flight::SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable,
+                        std::vector<Viewpoint>* skipped) {
   bool any = false;
   for (const Chunk::Point& q : c->points) {
     if (q.viewpoint < 0 || static_cast<size_t>(q.viewpoint) == next) continue;
     if (!AnyOccupiedWithin(maps_.hits(), q.p, o_.uav.radius_m)) continue;
-    skipped_[q.viewpoint] = true;
+    const Viewpoint& vp = route_->viewpoints[q.viewpoint];
+    skipped_ids_.insert(vp.id);
+    skipped->push_back(vp);
     unreachable->push_back(
-        {(*route_vps_)[q.viewpoint].id,
-         fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
-                     o_.uav.radius_m)});
+        {vp.id, fmt::format("inside an obstacle seen by the sensors (a return within {:g} m)",
+                            o_.uav.radius_m)});
     any = true;
   }
   if (any) {
     std::vector<Chunk::Point> kept;
     for (const Chunk::Point& q : c->points) {
-      if (q.viewpoint < 0 || !skipped_[q.viewpoint]) kept.push_back(q);
+      if (q.viewpoint < 0 || !Skipped(q.viewpoint)) kept.push_back(q);
     }
     c->points = std::move(kept);
   }
@@ -158,7 +160,7 @@ size_t Flight::PastDone(size_t next, size_t end, bool past_next) {
       if (o_.progress) o_.progress(next - progress_first_, progress_total_);
     }
     past_next = true;
-  } while (next < end && skipped_[next]);
+  } while (next < end && Skipped(next));
   return next;
 }
 
@@ -175,10 +177,18 @@ bool Flight::ReplanChunk(const Route& route, size_t next, size_t end, bool exten
   return true;
 }
 
-bool Flight::ClusterControl(const Route& route, size_t next, size_t end, Chunk* c,
+bool Flight::ClusterControl(Route* route, size_t next, size_t* end, Chunk* c,
                             std::vector<Unreachable>* unreachable) {
-  if (AnyOccupiedWithin(maps_.hits(), (*route.viewpoints)[next].p, o_.uav.radius_m)) return false;
-  if (SkipInside(c, next, unreachable) && !ReplanChunk(route, next, end, false, c)) return false;
+  if (AnyOccupiedWithin(maps_.hits(), route->viewpoints[next].p, o_.uav.radius_m)) return false;
+  std::vector<Viewpoint> skipped;
+  if (SkipInside(c, next, unreachable, &skipped)) {
+    size_t added = 0;
+    for (const Viewpoint& vp : skipped)
+      added += AfterViewpoint(route, vp, false, next, *end + added);
+    *end += added;
+    if (added > 0) return false;  // the route changed: cluster flight goes on from `next`
+    if (!ReplanChunk(*route, next, *end, false, c)) return false;
+  }
   c->path->Advance(p_);
   const double remaining = c->path->Remaining(p_);
   if (remaining < c->best - o_.limits.progress_step_m) {
@@ -196,7 +206,7 @@ bool Flight::ClusterControl(const Route& route, size_t next, size_t end, Chunk* 
       c->replanned = true;
       mpc_.Reset();
     }
-    if (!ReplanChunk(route, next, end, false, c)) return false;
+    if (!ReplanChunk(*route, next, *end, false, c)) return false;
   }
   // Past the viewpoint without a visit, or at the path's end without one.
   double arc = -1.0;
@@ -222,38 +232,45 @@ void Flight::DropThrough(int visited, Chunk* c) const {
   if (after) c->points = std::move(rest);
 }
 
-size_t Flight::FlyClusters(const Route& route, size_t next, size_t end,
-                           std::vector<Unreachable>* unreachable) {
-  const std::vector<Viewpoint>& vps = *route.viewpoints;
-  route_vps_ = &vps;
-  skipped_.resize(vps.size(), false);
-  if (skipped_[next]) next = PastDone(next, end, false);
-  if (next >= end || !TimeLimit().empty()) return next;
+ClusterExit Flight::FlyClusters(Route* route, size_t next, size_t end,
+                                std::vector<Unreachable>* unreachable) {
+  const std::vector<Viewpoint>& vps = route->viewpoints;
+  route_ = route;
+  if (Skipped(next)) next = PastDone(next, end, false);
+  if (next >= end || !TimeLimit().empty()) return {next, end, true};
   Chunk c;
   c.end = next;
   c.last_progress = t_;
-  ExtendChunk(route, end, &c);
-  if (!PlanChunk(&c, v_.norm() > kAtRest)) return next;
+  ExtendChunk(*route, end, &c);
+  if (!PlanChunk(&c, v_.norm() > kAtRest)) return {next, end, true};
   for (;;) {
     current_ = next;
-    if (!TimeLimit().empty()) return next;
-    if (step_ % ctrl_every_ == 0 && !ClusterControl(route, next, end, &c, unreachable)) return next;
+    if (!TimeLimit().empty()) return {next, end, true};
+    if (step_ % ctrl_every_ == 0) {
+      const size_t before = end;
+      if (!ClusterControl(route, next, &end, &c, unreachable)) return {next, end, end == before};
+    }
     if (adapter_ && step_ % view_every_ == 0) {
       const ViewDecision d = adapter_->Update(maps_.obstacles(), maps_.map(), maps_.unexplained(),
                                               CameraPose{p_, yaw_, 0.0}, vps, next);
-      if (d.adapted) return next;  // the adapted views need a stop-mode leg
+      if (d.adapted) return {next, end, true};  // the adapted views need a stop-mode leg
     }
     const TimedPath& path = *c.path;
     yaw_goal_ = path.YawAt(path.progress() + kYawLeadSteps * v_.norm() * phys_dt_);
     Step(c.a, yaw_goal_);
-    const Viewpoint& vp = vps[next];
-    if (!Visited(vp)) continue;
+    if (!Visited(vps[next])) continue;
+    const Viewpoint vp = vps[next];
     result_.run.visits.push_back({vp.id, t_, yaw_});
+    const size_t added = AfterViewpoint(route, vp, true, next + 1, end);
+    end += added;
     const int visited = static_cast<int>(next);
     next = PastDone(next, end, true);
-    if (next >= end) return next;
+    if (next >= end) return {next, end, true};
+    if (added > 0) return {next, end, false};  // the route changed: fly on from `next`
     DropThrough(visited, &c);
-    if (vps[next].cluster != c.cluster && !ReplanChunk(route, next, end, true, &c)) return next;
+    if (vps[next].cluster != c.cluster && !ReplanChunk(*route, next, end, true, &c)) {
+      return {next, end, true};
+    }
   }
 }
 

@@ -11,8 +11,10 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
+#include "sim/coverage_repair.h"
 #include "sim/leg_planner.h"
 #include "sim/live_maps.h"
 #include "sim/mission.h"
@@ -25,11 +27,29 @@
 namespace asip {
 namespace sim_internal {
 
-/// The plan as the mission flies it.
+/// The plan as the mission flies it, with the replacement viewpoints that coverage repair
+/// inserts.
 struct Route {
-  const std::vector<Viewpoint>* viewpoints = nullptr;
-  /// Per viewpoint, the plan path's points after the previous viewpoint's, ending at it.
+  std::vector<Viewpoint> viewpoints;
+  /// Per viewpoint, the plan path's points after the previous viewpoint's, ending at it (just
+  /// the viewpoint where the leg is searched on the live map).
   std::vector<std::vector<Vec3>> legs;
+  /// Per viewpoint, its index in the plan; a replacement's is that of the viewpoint it stands
+  /// in for.
+  std::vector<int> plan_index;
+  int next_id = 0;  ///< the id of the next replacement; ids from the first one's are replacements
+  int first_replacement_id = 0;
+
+  /// Inserts `vp` before index `at`, standing in for plan viewpoint `plan_index`; the leg to
+  /// it and the one from it to the next viewpoint are searched on the live map.
+  void Insert(size_t at, const Viewpoint& vp, int plan_index);
+};
+
+/// Where cluster flight ended.
+struct ClusterExit {
+  size_t next = 0;        ///< the viewpoint to fly next
+  size_t end = 0;         ///< the end of the viewpoints to fly (grown by replacements)
+  bool handover = false;  ///< viewpoint `next` needs a stop-mode leg (else fly clusters on)
 };
 
 // Failed MPC solves in a row (braking, or kept previous inputs, which run out) after which
@@ -69,6 +89,7 @@ class Flight {
         field_(maps_.field()),
         legs_(field_, o.uav, reference.wall_height, o.control.legs),
         mpc_(o.uav, MpcOpts(o)),
+        wall_height_(reference.wall_height),
         wall_start_(std::chrono::steady_clock::now()) {
     const SimControlOptions& c = o.control;
     phys_dt_ = 1.0 / c.physics_hz;
@@ -80,6 +101,10 @@ class Flight {
       adapter_.emplace(reference, o.camera, o.cell_size_m, o.view);
       view_every_ = StepsPer(c.physics_hz, o.view.planner.update_hz);
     }
+    if (o.repair.enabled) {
+      repair_.emplace(reference, o.camera, o.cell_size_m, o.repair);
+      repair_every_ = StepsPer(c.physics_hz, o.repair.track_hz);
+    }
     maps_.Start(p_);
     Record();
   }
@@ -87,7 +112,9 @@ class Flight {
   // Flies toward viewpoint vps[i] along `leg`; returns "" when reached, else the reason to
   // skip. With view adaptation the yaw follows the view-angle planner, and the viewpoint is
   // done once the planner is back at the nominal yaw (or after max_dwell_s there).
-  std::string FlyLeg(const std::vector<Viewpoint>& vps, size_t i, std::vector<Vec3> leg) {
+  std::string FlyLeg(const Route& route, size_t i, std::vector<Vec3> leg) {
+    route_ = &route;
+    const std::vector<Viewpoint>& vps = route.viewpoints;
     const Viewpoint& vp = vps[i];
     const std::string reason = FlyTo(vps, i, vp.p, std::move(leg), o_.limits.give_up_after_s);
     if (!reason.empty()) return reason;
@@ -106,10 +133,17 @@ class Flight {
 
   /// Flies viewpoints [next, end) of `route` as cluster trajectories (cluster_flight.cpp) until
   /// one needs a stop-mode leg (FlyLeg): one passed without a visit, one whose view the
-  /// view-angle planner adapts, one without progress, or the time limit. Returns its index
-  /// (`end` when all are visited or skipped); skips go to *unreachable.
-  size_t FlyClusters(const Route& route, size_t next, size_t end,
-                     std::vector<Unreachable>* unreachable);
+  /// view-angle planner adapts, one without progress, or the time limit; or until coverage
+  /// repair inserts replacements. Skips go to *unreachable.
+  ClusterExit FlyClusters(Route* route, size_t next, size_t end,
+                          std::vector<Unreachable>* unreachable);
+
+  /// Coverage repair (flight_repair.cpp): every viewpoint of `route` in [from, end) is expected
+  /// to see its nominal cells.
+  void ExpectRoute(const Route& route, size_t from, size_t end);
+  /// After viewpoint `vp` was visited or skipped: replacements for the cells lost with it,
+  /// inserted into `route` at the cheapest places in [from, end]. Returns how many.
+  size_t AfterViewpoint(Route* route, const Viewpoint& vp, bool visited, size_t from, size_t end);
 
   SimResult Finish() {
     if (step_ % record_every_ != 0) Record();
@@ -307,7 +341,10 @@ class Flight {
   struct Chunk;
   void ExtendChunk(const Route& route, size_t end, Chunk* c) const;
   bool PlanChunk(Chunk* c, bool in_motion);
-  bool SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable);
+  // Skips the chunk's viewpoints (but `next`) that the live map shows inside an obstacle;
+  // each goes to *skipped.
+  bool SkipInside(Chunk* c, size_t next, std::vector<Unreachable>* unreachable,
+                  std::vector<Viewpoint>* skipped);
   bool PathBlocked(const Chunk& c) const;
   bool Visited(const Viewpoint& vp) const;
   // Past `next` (when past_next) and the skipped viewpoints after it, each counted as done.
@@ -316,8 +353,9 @@ class Flight {
   bool ReplanChunk(const Route& route, size_t next, size_t end, bool extend, Chunk* c);
   // One control period of cluster flight: skips, progress, re-plans, the MPC's input into
   // c->a; false when viewpoint `next` needs a stop-mode leg.
-  bool ClusterControl(const Route& route, size_t next, size_t end, Chunk* c,
+  bool ClusterControl(Route* route, size_t next, size_t* end, Chunk* c,
                       std::vector<Unreachable>* unreachable);
+  bool Skipped(size_t i) const { return skipped_ids_.count(route_->viewpoints[i].id) > 0; }
   // Drops the points up to and including viewpoint `visited`.
   void DropThrough(int visited, Chunk* c) const;
 
@@ -330,12 +368,18 @@ class Flight {
     ++step_;
     Sync();
     maps_.Update(step_, p_);
+    if (repair_ && step_ % repair_every_ == 0) {
+      repair_->Track(CameraPose{p_, yaw_, 0.0}, maps_.unexplained());
+    }
     if (step_ % record_every_ == 0) Record();
   }
 
   // The progress to the observer.
   void Observe() const {
-    o_.observer({t_, static_cast<int>(current_), static_cast<int>(result_.run.visits.size()),
+    const int plan_index = route_ && current_ < route_->plan_index.size()
+                               ? route_->plan_index[current_]
+                               : static_cast<int>(current_);
+    o_.observer({t_, plan_index, static_cast<int>(result_.run.visits.size()),
                  skips_ ? static_cast<int>(skips_->size()) : 0, static_cast<int>(progress_total_),
                  &last_reference_, &result_.run.visits, skips_, &maps_});
   }
@@ -360,6 +404,9 @@ class Flight {
   MpcController mpc_;
   std::optional<ViewAdapter> adapter_;  // absent: nominal yaw
   int view_every_ = 10;
+  std::optional<CoverageRepair> repair_;  // absent: no replacements
+  int repair_every_ = 25;
+  double wall_height_ = 0.0;
   double yaw_goal_ = 0.0;
   bool view_settled_ = true;  // the last view decision kept the nominal yaw
   std::chrono::steady_clock::time_point wall_start_;
@@ -370,8 +417,8 @@ class Flight {
   Vec3 p_ = Vec3::Zero(), v_ = Vec3::Zero();
   double yaw_ = 0.0;
   SimResult result_;
-  const std::vector<Viewpoint>* route_vps_ = nullptr;  // the viewpoints of cluster flight
-  std::vector<bool> skipped_;                          // per viewpoint, skipped in cluster flight
+  const Route* route_ = nullptr;         // the route flown
+  std::unordered_set<int> skipped_ids_;  // viewpoints skipped in cluster flight
   size_t progress_first_ = 0, progress_total_ = 0;
   size_t current_ = 0;                               // the viewpoint flown to
   const std::vector<Unreachable>* skips_ = nullptr;  // the mission's skips

@@ -84,6 +84,19 @@ void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   run.metrics["collisions"] = r->collisions;
   run.metrics["min_clearance_m"] = r->min_clearance_m;
   run.metrics["unreachable_viewpoints"] = list;
+  nlohmann::ordered_json replacements = nlohmann::ordered_json::array();
+  for (const Replacement& x : r->replacements) {
+    const Viewpoint& v = x.viewpoint;
+    replacements.push_back({{"id", v.id},
+                            {"replaces", x.replaces},
+                            {"why", x.skipped ? "skipped" : "blocked"},
+                            {"p", {v.p.x(), v.p.y(), v.p.z()}},
+                            {"yaw", v.yaw},
+                            {"cells", x.cells},
+                            {"area_m2", x.area_m2}});
+  }
+  run.metrics["replacement_viewpoints"] = r->replacements.size();
+  run.metrics["replacements"] = replacements;
   run.metrics["wall_time_s"] = r->wall_time_s;
 }
 
@@ -95,11 +108,14 @@ namespace {
 // viewpoint when it is not a vertex, or when the flight starts there off the plan's start).
 sim_internal::Route MakeRoute(const Plan& plan, size_t first) {
   sim_internal::Route route;
-  route.viewpoints = &plan.viewpoints;
+  route.viewpoints = plan.viewpoints;
+  for (const Viewpoint& vp : plan.viewpoints) route.next_id = std::max(route.next_id, vp.id + 1);
+  route.first_replacement_id = route.next_id;
   const std::vector<int> at = ViewpointVertices(plan.path, plan.viewpoints);
   int prev_vertex = -1;
   route.legs.resize(plan.viewpoints.size());
   for (size_t i = 0; i < plan.viewpoints.size(); ++i) {
+    route.plan_index.push_back(static_cast<int>(i));
     std::vector<Vec3>& leg = route.legs[i];
     if (i == first && first > 0) {  // not from the plan's start: a leg searched on the map
       leg.push_back(plan.viewpoints[i].p);
@@ -129,27 +145,35 @@ SimResult Fly(const Scene& reference, const Plan& plan, const SimOptions& option
   if (options.limits.max_viewpoints >= 0) {
     n = std::min(n, first + static_cast<size_t>(options.limits.max_viewpoints));
   }
-  const sim_internal::Route route = MakeRoute(plan, first);
+  sim_internal::Route route = MakeRoute(plan, first);
   const bool clusters = options.control.execution == ExecutionMode::kClusters;
   flight.SetProgressRange(first, n - first, &unreachable);
+  flight.ExpectRoute(route, first, n);
   if (options.progress) options.progress(0, n - first);
-  for (size_t i = first; i < n; ++i) {
+  size_t i = first;
+  while (i < n) {
     if (clusters) {
-      i = flight.FlyClusters(route, i, n, &unreachable);
+      const sim_internal::ClusterExit x = flight.FlyClusters(&route, i, n, &unreachable);
+      i = x.next;
+      n = x.end;
       if (i >= n) break;
+      if (!x.handover) continue;
       flight.NoteHandover();
     }
     // A stop-mode leg: along the plan's path, or straight from where cluster flight handed
     // the viewpoint over (the guide search goes around what blocks it).
     std::vector<Vec3> leg = {flight.position()};
     if (clusters) {
-      leg.push_back(plan.viewpoints[i].p);
+      leg.push_back(route.viewpoints[i].p);
     } else {
       leg.insert(leg.end(), route.legs[i].begin(), route.legs[i].end());
     }
-    const std::string reason = flight.FlyLeg(plan.viewpoints, i, leg);
-    if (!reason.empty()) unreachable.push_back({plan.viewpoints[i].id, reason});
-    if (options.progress) options.progress(i + 1 - first, n - first);
+    const Viewpoint vp = route.viewpoints[i];
+    const std::string reason = flight.FlyLeg(route, i, leg);
+    if (!reason.empty()) unreachable.push_back({vp.id, reason});
+    n += flight.AfterViewpoint(&route, vp, reason.empty(), i + 1, n);
+    ++i;
+    if (options.progress) options.progress(i - first, n - first);
   }
   SimResult r = flight.Finish();
   r.unreachable = std::move(unreachable);

@@ -39,6 +39,8 @@ struct SimResult {
   int motion_replans = 0;             ///< of which re-planned in motion for a blocked path
   int handovers = 0;                  ///< viewpoints flown to as stop-mode legs in cluster flight
   std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]
+  /// Viewpoints that coverage repair inserted, in the order they were planned.
+  std::vector<Replacement> replacements;
 };
 
 /// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below

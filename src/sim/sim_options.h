@@ -10,6 +10,7 @@
 #include "local/mpc.h"
 #include "sensing/camera.h"
 #include "sensing/voxel_map.h"
+#include "sim/coverage_repair.h"
 #include "sim/leg_planner.h"
 #include "sim/map_field.h"
 #include "sim/path_follow.h"
@@ -98,8 +99,9 @@ struct Unreachable {
 
 /// Where a mission stands, as its observer sees it.
 struct FlightProgress {
-  double t = 0.0;      ///< mission time [s]
-  int viewpoint = 0;   ///< plan index of the viewpoint flown to
+  double t = 0.0;  ///< mission time [s]
+  int viewpoint =
+      0;  ///< plan index of the viewpoint flown to (a replacement: of the one it stands in for)
   int visited = 0;     ///< viewpoints visited so far
   int skipped = 0;     ///< viewpoints skipped so far
   int viewpoints = 0;  ///< viewpoints to fly in all
@@ -121,7 +123,8 @@ struct SimOptions {
   CameraModel camera;          ///< inspection camera of the view-angle planner (plan's if present)
   double cell_size_m = 0.1;    ///< target cell size of the view-angle planner's scores [m]
   MapFieldOptions field;       ///< the live map's distance window
-  VoxelMapOptions map;         ///< the live occupancy map
+  CoverageRepairOptions repair;  ///< replacement viewpoints for skipped and blocked ones
+  VoxelMapOptions map;           ///< the live occupancy map
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;

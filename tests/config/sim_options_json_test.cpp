@@ -65,6 +65,9 @@ SimOptions Modified() {
   o.map.resolution_m = 0.2, o.map.prob_hit = 0.8, o.map.prob_miss = 0.3;
   o.map.clamp_min = 0.1, o.map.clamp_max = 0.95, o.map.occupancy_threshold = 0.6;
   o.map.insert_max_range_m = 5, o.map.max_voxels = 1'000'000;
+  o.repair.enabled = false, o.repair.max_per_viewpoint = 2, o.repair.min_cells = 12;
+  o.repair.track_hz = 4, o.repair.search_m = 1.5, o.repair.step_m = 0.3;
+  o.repair.clearance_m = 0.1, o.repair.ray_margin_m = 0.2;
   return o;
 }
 

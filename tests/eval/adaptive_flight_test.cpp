@@ -50,6 +50,7 @@ Flown Fly(const Case& c, ViewAdaptation mode) {
   SimOptions o;
   o.view.adaptation = mode;
   o.control.execution = ExecutionMode::kStop;
+  o.repair.enabled = false;  // the view angle alone: repair would replace the blocked views
   Flown f;
   f.r = RunMission(c.truth, c.plan, o);
   f.m = FillRunMetrics(c.truth, &f.r);

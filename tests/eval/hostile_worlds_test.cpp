@@ -161,7 +161,8 @@ SimResult FlyWindow(const Scene& truth, const Plan& plan, int first, int n) {
   EXPECT_FALSE(r.timed_out);
   EXPECT_LT(r.sim_time_s, o.limits.max_duration_s);
   const int flown = std::min<int>(n, static_cast<int>(plan.viewpoints.size()) - first);
-  EXPECT_EQ(static_cast<int>(r.run.visits.size() + r.unreachable.size()), flown);
+  EXPECT_EQ(static_cast<int>(r.run.visits.size() + r.unreachable.size()),
+            flown + static_cast<int>(r.replacements.size()));
   for (const Unreachable& u : r.unreachable) EXPECT_FALSE(u.reason.empty()) << u.viewpoint;
   std::vector<Vec3> traj;
   for (const TrajectorySample& s : r.run.trajectory) traj.push_back(s.p);
@@ -178,6 +179,24 @@ SimResult FlyWindow(const Scene& truth, const Plan& plan, int first, int n) {
 bool Listed(const SimResult& r, int id) {
   return std::any_of(r.unreachable.begin(), r.unreachable.end(),
                      [&](const Unreachable& u) { return u.viewpoint == id; });
+}
+
+// Whether viewpoint `id` is one that coverage repair inserted.
+bool IsReplacement(const SimResult& r, int id) {
+  return std::any_of(r.replacements.begin(), r.replacements.end(),
+                     [&](const Replacement& x) { return x.viewpoint.id == id; });
+}
+
+// Skips and visits of the plan's viewpoints (replacements left out).
+int PlanSkips(const SimResult& r) {
+  return static_cast<int>(
+      std::count_if(r.unreachable.begin(), r.unreachable.end(),
+                    [&](const Unreachable& u) { return !IsReplacement(r, u.viewpoint); }));
+}
+int PlanVisits(const SimResult& r) {
+  return static_cast<int>(
+      std::count_if(r.run.visits.begin(), r.run.visits.end(),
+                    [&](const Visit& v) { return !IsReplacement(r, v.viewpoint); }));
 }
 
 TEST(HostileWorlds, RoomWithoutADoorIsListedUnreachable) {
@@ -246,8 +265,8 @@ TEST(HostileWorlds, ViewpointInsideAHiddenBoxIsSkippedAndTheMissionEnds) {
       EXPECT_TRUE(Listed(r, i)) << i;
     }
   }
-  EXPECT_EQ(static_cast<int>(r.unreachable.size()), inside);
-  EXPECT_EQ(static_cast<int>(r.run.visits.size()), end - first - inside);
+  EXPECT_EQ(PlanSkips(r), inside);
+  EXPECT_EQ(PlanVisits(r), end - first - inside);
 }
 
 // Two 8 m x 8 m rooms joined by a 6 m x 2 m corridor (x 8..14, y 3..5).
@@ -308,7 +327,7 @@ TEST(HostileWorlds, HiddenBoxFillingTheCorridorIsNotFlownThrough) {
     }
   }
   EXPECT_GE(cut_off, 3);
-  EXPECT_EQ(static_cast<int>(r.unreachable.size()), cut_off);
+  EXPECT_EQ(PlanSkips(r), cut_off);
   for (const TrajectorySample& t : r.run.trajectory) EXPECT_LT(t.p.x(), x0) << t.t;
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "testing/scenes.h"
 #include "world/occluders.h"
 
@@ -36,6 +38,36 @@ TEST(Visibility, BoxInFrontCastsItsShadow) {
   EXPECT_NEAR(SeenFraction(room, pose, WorldKind::kTrue), (7.6 - 4.4) / 32.0, 1e-9);
   // The reference map does not hold the box.
   EXPECT_NEAR(SeenFraction(room, pose, WorldKind::kReference), 0.2375, 1e-9);
+}
+
+// Sees(pose, cell) agrees with SeenCells for every cell, over fixed-seed random poses in a
+// generated scene with hidden boxes.
+TEST(Visibility, SeesAgreesWithSeenCells) {
+  const Scene scene = test::GeneratedScene(2, 7, 4);
+  const TargetSurface surface = BuildTargetSurface(scene, 0.2);
+  const OcclusionIndex occ = BuildOcclusion(scene, WorldKind::kTrue);
+  const VisibilityEvaluator vis(surface, occ, CameraModel{});
+  std::mt19937 rng(5);
+  Vec2 lo = scene.boundary.front(), hi = lo;
+  for (const Vec2& p : scene.boundary) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()),
+      uz(0.3, scene.wall_height - 0.3), uyaw(-3.1, 3.1), upitch(-0.4, 0.4);
+  int seen_total = 0;
+  for (int k = 0; k < 40; ++k) {
+    const CameraPose pose{Vec3(ux(rng), uy(rng), uz(rng)), uyaw(rng), k % 2 ? upitch(rng) : 0.0};
+    std::vector<uint32_t> cells;
+    vis.SeenCells(pose, &cells);
+    std::vector<uint8_t> flag(surface.cell_count(), 0);
+    for (uint32_t c : cells) flag[c] = 1;
+    for (uint32_t c = 0; c < surface.cell_count(); ++c) {
+      ASSERT_EQ(vis.Sees(pose, c), flag[c] == 1) << "pose " << k << " cell " << c;
+    }
+    seen_total += static_cast<int>(cells.size());
+  }
+  EXPECT_GT(seen_total, 1000) << "the poses see something";
 }
 
 TEST(Visibility, LowBoxShadowsOnlyTheLowRows) {

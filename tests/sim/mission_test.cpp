@@ -128,13 +128,15 @@ TEST(Mission, DescentOntoAHiddenBoxTopIsStoppedByTheDownSensor) {
   EXPECT_EQ(r.unreachable[0].viewpoint, 1);
   EXPECT_NE(r.unreachable[0].reason.find("inside an obstacle"), std::string::npos)
       << r.unreachable[0].reason;
-  EXPECT_EQ(r.run.visits.size(), 2u);
+  // The other two visited, with the replacements repair planned (each visited or skipped).
+  EXPECT_EQ(r.run.visits.size() + r.unreachable.size(), 3u + r.replacements.size());
   SimOptions fly;
   fly.control.execution = ExecutionMode::kClusters;
   const SimResult clusters = RunMission(s, plan, fly);  // cluster flight keeps off the box too
   EXPECT_EQ(clusters.collisions, 0);
   EXPECT_GE(clusters.min_clearance_m, 0.3);
-  EXPECT_EQ(clusters.run.visits.size() + clusters.unreachable.size(), 3u);
+  EXPECT_EQ(clusters.run.visits.size() + clusters.unreachable.size(),
+            3u + clusters.replacements.size());
 }
 
 // A hidden box across the whole room: the viewpoints behind it are closed off on the live
@@ -159,7 +161,7 @@ TEST(Mission, GeneratedSceneWithObstaclesFliesWithoutCollisions) {
   EXPECT_GE(r.min_clearance_m, 0.3);
   EXPECT_FALSE(r.timed_out);
   const size_t n = plan.viewpoints.size();
-  EXPECT_EQ(r.run.visits.size() + r.unreachable.size(), n);
+  EXPECT_EQ(r.run.visits.size() + r.unreachable.size(), n + r.replacements.size());
   EXPECT_GE(r.run.visits.size(), n * 9 / 10);
   for (const Unreachable& u : r.unreachable) {
     EXPECT_NE(u.reason.find("obstacle"), std::string::npos) << u.viewpoint << ": " << u.reason;
