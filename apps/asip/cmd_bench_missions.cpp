@@ -168,6 +168,9 @@ void AddBenchMissions(CLI::App& bench) {
     cmd->add_option("--noise-m", a->o.noise_std_m, "LiDAR range noise of the noisy half [m]")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
+    cmd->add_flag("--faults", a->o.faults,
+                  "Per mission a random draw of faults (odometry noise and drift, dropouts, "
+                  "odometry loss, wind, actuator lag, a walking person)");
     cmd->callback([a] { Run(*a, true); });
   }
 }

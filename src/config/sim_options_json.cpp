@@ -106,13 +106,73 @@ void ReadMap(const Json& j, VoxelMapOptions* m) {
   }
 }
 
+// The `faults` section: the estimate's errors, the faults and the stale-data thresholds.
+void ReadFaults(const Json& j, FaultOptions* f) {
+  if (!j.contains("faults")) return;
+  const Json& s = Section(j, "", "faults");
+  const std::string p = "faults";
+  EstimateOptions& e = f->estimate;
+  Read(s, p, "position_noise_m", 0.0, 10.0, &e.position_noise_m);
+  Read(s, p, "velocity_noise_m_s", 0.0, 10.0, &e.velocity_noise_m_s);
+  Read(s, p, "yaw_noise_rad", 0.0, 3.15, &e.yaw_noise_rad);
+  Read(s, p, "drift_m_per_sqrt_s", 0.0, 10.0, &e.drift_m_per_sqrt_s);
+  Read(s, p, "jump_rate_hz", 0.0, 100.0, &e.jump_rate_hz);
+  Read(s, p, "jump_std_m", 0.0, 10.0, &e.jump_std_m);
+  Read(s, p, "seed", 0, kMaxUint64, &f->seed);
+  Read(s, p, "lidar_dropout_at_s", 0.0, 1e7, &f->lidar_dropout_at_s);
+  Read(s, p, "lidar_dropout_s", 0.0, 1e7, &f->lidar_dropout_s);
+  Read(s, p, "depth_dropout_at_s", 0.0, 1e7, &f->depth_dropout_at_s);
+  Read(s, p, "depth_dropout_s", 0.0, 1e7, &f->depth_dropout_s);
+  Read(s, p, "odom_lost_at_s", 0.0, 1e7, &f->odom_lost_at_s);
+  Read(s, p, "odom_lost_s", 0.0, 1e7, &f->odom_lost_s);
+  Read(s, p, "scan_stale_after_s", 1e-3, 1e4, &f->scan_stale_after_s);
+  Read(s, p, "odom_stale_after_s", 1e-3, 1e4, &f->odom_stale_after_s);
+  Read(s, p, "land_after_s", 1e-3, 1e4, &f->land_after_s);
+  Read(s, p, "land_speed_m_s", 1e-3, 10.0, &f->land_speed_m_s);
+  Read(s, p, "gust_accel_m_s2", 0.0, 100.0, &f->gust_accel_m_s2);
+  Read(s, p, "gust_rate_hz", 0.0, 100.0, &f->gust_rate_hz);
+  Read(s, p, "gust_duration_s", 1e-3, 1e4, &f->gust_duration_s);
+  Read(s, p, "actuator_lag_s", 0.0, 10.0, &f->actuator_lag_s);
+  Read(s, p, "person_speed_m_s", 0.0, 10.0, &f->person_speed_m_s);
+  if (s.contains("person_size_m")) {
+    std::vector<double> size;
+    io_internal::ReadList(s, p, "person_size_m", 0.01, 10.0, &size);
+    if (size.size() != 3) {
+      throw JsonPathError("faults.person_size_m",
+                          fmt::format("{} numbers, expected 3 (x, y, height)", size.size()));
+    }
+    f->person_size_m = Vec3(size[0], size[1], size[2]);
+  }
+  if (s.contains("person_path")) {
+    const Json& path = s.at("person_path");
+    if (!path.is_array()) throw JsonPathError("faults.person_path", "not an array");
+    f->person_path.clear();
+    for (size_t i = 0; i < path.size(); ++i) {
+      const std::string at = fmt::format("faults.person_path[{}]", i);
+      if (!path[i].is_array() || path[i].size() != 2) {
+        throw JsonPathError(at, "not a point [x, y]");
+      }
+      f->person_path.emplace_back(ReadNumber(path[i][0], at + "[0]"),
+                                  ReadNumber(path[i][1], at + "[1]"));
+    }
+  }
+  Read(s, p, "person_yield_m", 0.0, 100.0, &f->person_yield_m);
+}
+
+// The keys a config may hold: those SimOptionsToJson writes, the faults section included.
+Json KnownKeys() {
+  Json known = SimOptionsToJson(SimOptions{});
+  known["faults"] = FaultOptionsToJson(FaultOptions{});
+  return known;
+}
+
 }  // namespace
 
 SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions o) {
   try {
     RequireObject(j, "(top level)");
     // Exactly the keys SimOptionsToJson writes: a typo must not silently do nothing.
-    static const Json kKnown = SimOptionsToJson(SimOptions{});
+    static const Json kKnown = KnownKeys();
     io_internal::RejectUnknownKeys(j, "", kKnown);
     SimSensorOptions& so = o.sensors;
     SimControlOptions& c = o.control;
@@ -179,6 +239,7 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     Read(follow, "follow", "v_ref", 1e-3, 100.0, &c.follow.v_ref);
     Read(follow, "follow", "a_ref", 1e-3, 100.0, &c.follow.a_ref);
     ReadMap(j, &o.map);
+    ReadFaults(j, &o.faults);
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));
   }

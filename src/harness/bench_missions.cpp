@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include "eval/run_metrics.h"
+#include "harness/soak_faults.h"
 #include "world/flight_time.h"
 #include "world/generator.h"
 
@@ -48,6 +50,12 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
                             : n - so.limits.first_viewpoint;
   so.sensors.lidar_noise_std_m = s->noise_std_m;
   so.sensors.noise_seed = s->scene_seed * 7919 + static_cast<uint64_t>(s->index);
+  if (o.faults) {
+    SoakFaultDraw draw{s->faults, s->person_from, s->person_to, s->fault_names};
+    PlacePerson(plan, so.limits.first_viewpoint, s->viewpoints_flown, &draw);
+    s->faults = draw.faults;
+    so.faults = draw.faults;
+  }
   if (so.limits.max_wall_time_s <= 0) so.limits.max_wall_time_s = o.mission_wall_limit_s;
   SimResult r = RunMission(scene, plan, so);
   const RunMetrics m = FillRunMetrics(scene, &r);
@@ -71,6 +79,12 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   s->handovers = r.handovers;
   s->motion_replans = r.motion_replans;
   s->replan_times_s = r.replan_times_s;
+  s->stop_reason = r.stop_reason;
+  s->outcome = SoakOutcome(false, r.timed_out, r.stop_reason);
+  s->link_holds = r.link_holds;
+  s->link_hold_s = r.link_hold_s;
+  s->min_person_distance_m =
+      std::isfinite(r.min_person_distance_m) ? r.min_person_distance_m : -1.0;
   if (o.keep_runs) {
     OmitTimings(&r.run);
     s->run = std::move(r.run);
@@ -106,6 +120,7 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
     return list;
   }
   std::mt19937_64 rng(o.seed);
+  std::mt19937_64 fault_rng(o.seed ^ 0x5deece66dULL);  // apart from the missions' draws
   for (int i = 0; i < o.missions; ++i) {
     MissionSample s;
     s.index = i;
@@ -115,6 +130,14 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
     s.noise_std_m = Draw(rng, 0, 1) == 1 ? o.noise_std_m : 0.0;
     s.first_viewpoint = Draw(rng, 0, 999999);  // a fraction, placed once the plan is known
     s.execution = o.sim.control.execution;
+    if (o.faults) {
+      const SoakFaultDraw d = DrawSoakFaults(fault_rng, s.scene_seed * 104729 + 17 +
+                                                            static_cast<uint64_t>(i));
+      s.faults = d.faults;
+      s.person_from = d.person_from;
+      s.person_to = d.person_to;
+      s.fault_names = d.names;
+    }
     list.push_back(s);
   }
   return list;
@@ -138,6 +161,7 @@ MissionBenchReport RunMissionBench(const MissionBenchOptions& o, const MissionPr
       } catch (const std::exception& e) {
         s.crashed = true;
         s.error = e.what();
+        s.outcome = SoakOutcome(true, false, "");
       }
       s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard<std::mutex> lock(done_mutex);
@@ -163,6 +187,7 @@ MissionBenchReport RunMissionBench(const MissionBenchOptions& o, const MissionPr
       report.min_clearance_m = std::min(report.min_clearance_m, s.min_clearance_m);
     }
     report.sim_time_s += s.sim_time_s;
+    ++report.outcomes[s.outcome];
   }
   if (!std::isfinite(report.min_clearance_m)) report.min_clearance_m = 0.0;
   report.wall_time_s =

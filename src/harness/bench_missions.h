@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "global/planner.h"
+#include "sim/faults.h"
 #include "sim/mission.h"
 
 namespace asip {
@@ -35,6 +37,9 @@ struct MissionBenchOptions {
   double mission_wall_limit_s = 600.0;  ///< a mission computing longer than this is a hang [s]
   bool keep_runs =
       false;  ///< keep each mission's plan and run (with timings omitted) in its sample
+  /// Soak: per mission a random draw of the faults (soak_faults.h) from a stream of its own,
+  /// so that the missions are those of the soak without faults on the same seed.
+  bool faults = false;
 };
 
 /// One mission's figures.
@@ -67,6 +72,17 @@ struct MissionSample {
   std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]
   std::vector<std::string> reasons;    ///< "id: reason" of each unreachable viewpoint
   std::optional<Run> run;  ///< with keep_runs: the run (its plan inside), timings omitted
+  /// With faults: the faults drawn (names, and the options flown), and how the mission ended.
+  std::vector<std::string> fault_names;
+  FaultOptions faults;
+  double person_from = -1.0, person_to = -1.0;  ///< the person's path, as drawn (-1: none)
+  /// "completed", "landed", "timed out" or "crashed".
+  std::string outcome;
+  std::string stop_reason;  ///< why it ended early (a landing); "" for none
+  int link_holds = 0;       ///< brake-and-hold episodes on stale scans or odometry
+  double link_hold_s = 0.0;  ///< time spent in them [s]
+  /// Least distance from the true UAV position to the walking person's box; -1: no person [m].
+  double min_person_distance_m = -1.0;
 };
 
 struct MissionBenchReport {
@@ -74,6 +90,8 @@ struct MissionBenchReport {
   int collisions = 0, crashes = 0, hangs = 0, unreachable = 0, visited = 0;
   int unaccounted = 0;  ///< viewpoints neither visited nor listed (must be 0)
   double min_clearance_m = 0.0;
+  /// Missions per outcome ("completed", "landed", "timed out", "crashed").
+  std::map<std::string, int> outcomes;
   double wall_time_s = 0.0;  ///< whole run [s]
   double sim_time_s = 0.0;   ///< sum over missions [s]
 };

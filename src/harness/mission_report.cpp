@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <ostream>
 
@@ -13,7 +15,7 @@ namespace asip {
 
 namespace {
 
-nlohmann::ordered_json SampleJson(const MissionSample& s) {
+nlohmann::ordered_json SampleJson(const MissionSample& s, bool with_faults) {
   nlohmann::ordered_json j;
   j["index"] = s.index;
   j["config"] = s.config;
@@ -44,7 +46,54 @@ nlohmann::ordered_json SampleJson(const MissionSample& s) {
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = s.wall_time_s;
   j["unreachable_reasons"] = s.reasons;
+  j["outcome"] = s.outcome;
+  if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
+  j["link_holds"] = s.link_holds;
+  j["link_hold_s"] = s.link_hold_s;
+  if (s.min_person_distance_m >= 0) {
+    j["min_person_distance_m"] = s.min_person_distance_m;
+  } else {
+    j["min_person_distance_m"] = nullptr;
+  }
+  if (with_faults) {
+    j["faults"] = s.fault_names;
+    j["fault_options"] = FaultOptionsToJson(s.faults);
+  }
   return j;
+}
+
+// The q-quantile (0..1) of v by the nearest rank; 0 for none.
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)];
+}
+
+// The soak's distribution figures: per-mission min clearance quantiles, mean coverage, the
+// least distance to a walking person, over the missions that did not crash.
+struct SoakFigures {
+  double clearance_min = 0, clearance_p1 = 0, clearance_median = 0, mean_coverage = 0;
+  double person_min = -1.0;  // -1: no person
+};
+
+SoakFigures Figures(const MissionBenchReport& r) {
+  std::vector<double> clr;
+  double cov = 0.0;
+  SoakFigures f;
+  for (const MissionSample& s : r.samples) {
+    if (s.crashed) continue;
+    clr.push_back(s.min_clearance_m);
+    cov += s.coverage;
+    if (s.min_person_distance_m >= 0 && (f.person_min < 0 || s.min_person_distance_m < f.person_min)) {
+      f.person_min = s.min_person_distance_m;
+    }
+  }
+  f.clearance_min = Quantile(clr, 0.0);
+  f.clearance_p1 = Quantile(clr, 0.01);
+  f.clearance_median = Quantile(clr, 0.5);
+  f.mean_coverage = clr.empty() ? 0.0 : cov / static_cast<double>(clr.size());
+  return f;
 }
 
 double RealTimeFactor(const MissionBenchReport& r) {
@@ -106,6 +155,20 @@ void PrintSoakTable(const MissionBenchReport& report, std::ostream& out) {
       report.samples.size(), report.collisions, report.crashes, report.hangs,
       report.min_clearance_m, report.visited, report.unreachable, report.unaccounted,
       report.wall_time_s, report.sim_time_s, RealTimeFactor(report));
+  const SoakFigures f = Figures(report);
+  out << fmt::format(
+      "  min clearance per mission: min {:.3f} m, 1st percentile {:.3f} m, median {:.3f} m; "
+      "mean coverage {:.2f} %\n",
+      f.clearance_min, f.clearance_p1, f.clearance_median, 100 * f.mean_coverage);
+  std::string outcomes;
+  for (const auto& [name, count] : report.outcomes) {
+    outcomes += fmt::format("{}{} {}", outcomes.empty() ? "" : ", ", count, name);
+  }
+  out << "  outcomes: " << outcomes << "\n";
+  if (f.person_min >= 0) {
+    out << fmt::format("  least distance from the UAV to a walking person: {:.3f} m\n",
+                       f.person_min);
+  }
   for (const MissionSample& s : report.samples) {
     if (!s.crashed && !s.hang && s.collisions == 0) continue;
     out << fmt::format("  mission {} (config {} seed {} obstacles {} noise {:g} m): {}{}{}\n",
@@ -130,6 +193,7 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
   settings["noise_std_m"] = o.noise_std_m;
   settings["window_viewpoints"] = o.window_viewpoints;
   settings["mission_wall_limit_s"] = o.mission_wall_limit_s;
+  settings["faults"] = o.faults;
   settings["sim"] = SimOptionsToJson(o.sim);
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (ExecutionMode m : o.executions) modes.push_back(ToString(m));
@@ -146,8 +210,18 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
   j["wall_time_s"] = report.wall_time_s;
   j["sim_time_s"] = report.sim_time_s;
   j["real_time_factor"] = RealTimeFactor(report);
+  const SoakFigures f = Figures(report);
+  j["min_clearance_quantiles_m"] = {
+      {"min", f.clearance_min}, {"p1", f.clearance_p1}, {"median", f.clearance_median}};
+  j["mean_coverage"] = f.mean_coverage;
+  j["outcomes"] = report.outcomes;
+  if (f.person_min >= 0) {
+    j["min_person_distance_m"] = f.person_min;
+  } else {
+    j["min_person_distance_m"] = nullptr;
+  }
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const MissionSample& s : report.samples) rows.push_back(SampleJson(s));
+  for (const MissionSample& s : report.samples) rows.push_back(SampleJson(s, o.faults));
   j["per_mission"] = rows;
   return j;
 }

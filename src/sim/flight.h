@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/leg_planner.h"
+#include "sim/link_watch.h"
 #include "sim/live_maps.h"
 #include "sim/mission.h"
 #include "sim/path_follow.h"
@@ -66,6 +67,7 @@ class Flight {
       : o_(o),
         vehicle_(*vehicle),
         maps_(reference, o),
+        watch_(o, &maps_, vehicle->NeedsLinkWatch()),
         field_(maps_.field()),
         legs_(field_, o.uav, reference.wall_height, o.control.legs),
         mpc_(o.uav, MpcOpts(o)),
@@ -121,6 +123,9 @@ class Flight {
     result_.static_plans = legs_.static_plans();
     result_.static_fallbacks = legs_.static_fallbacks();
     result_.sim_time_s = t_;
+    result_.stop_reason = watch_.stop_reason();
+    result_.link_holds = watch_.holds();
+    result_.link_hold_s = watch_.held_s();
     return std::move(result_);
   }
 
@@ -154,6 +159,7 @@ class Flight {
     view_settled_ = true;
     // Before planning a leg that cannot be flown.
     if (std::string stop = vehicle_.StopReason(); !stop.empty()) return stop;
+    if (!watch_.stop_reason().empty()) return watch_.stop_reason();
     if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
     LegState s{goal, give_up_after_s, PathFollower(legs_.Plan(leg), o_.control.follow)};
     s.last_progress = t_;
@@ -178,6 +184,7 @@ class Flight {
   // else the reason to stop.
   std::string TimeLimit() {
     if (std::string stop = vehicle_.StopReason(); !stop.empty()) return stop;
+    if (!watch_.stop_reason().empty()) return watch_.stop_reason();
     if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
     const double wall_limit = o_.limits.max_wall_time_s;
     if (wall_limit > 0 && step_ % kWallClockEvery == 0 &&
@@ -326,11 +333,29 @@ class Flight {
   void Step(const Vec3& a, double yaw_goal) {
     const bool control = step_ % ctrl_every_ == 0;
     if (control && o_.observer) Observe();
-    vehicle_.Step(a, yaw_goal, control, &maps_);
+    vehicle_.Step(a, yaw_goal, control, &watch_);
     ++step_;
     Sync();
     maps_.Update(step_, p_);
     if (step_ % record_every_ == 0) Record();
+    if (watch_.Observe(vehicle_.state(), a) != LinkWatch::Action::kFly) HoldWhileStale();
+  }
+
+  // The link watch (link_watch.h): while the scans or the odometry are stale the flight logic
+  // waits, the vehicle braking and holding (or landing), as over a ROS link; the time limits
+  // still end the mission.
+  void HoldWhileStale() {
+    while (watch_.action() != LinkWatch::Action::kFly && watch_.stop_reason().empty() &&
+           TimeLimit().empty()) {
+      const Vec3 a = watch_.Input();
+      vehicle_.Step(a, yaw_, step_ % ctrl_every_ == 0, &watch_);
+      ++step_;
+      Sync();
+      maps_.Update(step_, p_);
+      if (step_ % record_every_ == 0) Record();
+      watch_.Observe(vehicle_.state(), a);
+    }
+    mpc_.Reset();
   }
 
   // The progress to the observer.
@@ -355,6 +380,7 @@ class Flight {
   const SimOptions& o_;
   Vehicle& vehicle_;
   LiveMaps maps_;
+  LinkWatch watch_;             // scans pass through it into maps_
   const VoxelMapField& field_;  // maps_'s
   LegPlanner legs_;
   MpcController mpc_;

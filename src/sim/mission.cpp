@@ -85,6 +85,7 @@ void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   run.metrics["min_clearance_m"] = r->min_clearance_m;
   run.metrics["unreachable_viewpoints"] = list;
   run.metrics["wall_time_s"] = r->wall_time_s;
+  if (!r->stop_reason.empty()) run.metrics["stop_reason"] = r->stop_reason;
 }
 
 }  // namespace
@@ -164,6 +165,8 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   const SimOptions options = WithPlanCamera(given, plan);
   SimVehicle vehicle(truth, options);
   SimResult r = Fly(truth, plan, options, &vehicle);
+  vehicle.TrueTrajectory(&r.run.trajectory);  // coverage and length on the true state
+  r.min_person_distance_m = vehicle.min_person_distance_m();
   r.collisions = vehicle.collisions();
   r.min_clearance_m = std::isfinite(vehicle.min_clearance_m()) ? vehicle.min_clearance_m() : 0.0;
   r.wall_time_s =

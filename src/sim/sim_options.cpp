@@ -63,6 +63,7 @@ void ValidateSimOptions(const SimOptions& o) {
   if (s.lidar_horizontal_beams <= 0 || s.lidar_vertical_beams <= 0) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
+  ValidateFaultOptions(o.faults);
 }
 
 // The keys are flat (a run's settings.sim, and the --sim-config files made from one), in the
@@ -125,6 +126,9 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
               {"input_weight", c.mpc.input_weight}};
   j["follow"] = {{"v_ref", c.follow.v_ref}, {"a_ref", c.follow.a_ref}};
   j["map"] = VoxelMapOptionsToJson(o.map);
+  // Only when set: the runs without faults keep the keys they have always had.
+  nlohmann::ordered_json faults = FaultOptionsToJson(o.faults);
+  if (faults != FaultOptionsToJson(FaultOptions{})) j["faults"] = std::move(faults);
   return j;
 }
 

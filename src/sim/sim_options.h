@@ -10,6 +10,7 @@
 #include "local/mpc.h"
 #include "sensing/camera.h"
 #include "sensing/voxel_map.h"
+#include "sim/faults.h"
 #include "sim/leg_planner.h"
 #include "sim/map_field.h"
 #include "sim/path_follow.h"
@@ -122,6 +123,7 @@ struct SimOptions {
   double cell_size_m = 0.1;    ///< target cell size of the view-angle planner's scores [m]
   MapFieldOptions field;       ///< the live map's distance window
   VoxelMapOptions map;         ///< the live occupancy map
+  FaultOptions faults;         ///< the odometry estimate's errors and the faults (all off)
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;

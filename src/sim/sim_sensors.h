@@ -13,16 +13,20 @@
 
 namespace asip {
 
+class MovingObstacle;
+
 /// The sensors of o.sensors at their rates, in physics steps of o.control.physics_hz; the
-/// range noise is drawn from one stream seeded with o.sensors.noise_seed.
+/// range noise is drawn from one stream seeded with o.sensors.noise_seed. The LiDAR and the
+/// depth camera are silent during their dropout windows of o.faults.
 class SimSensors {
  public:
   SimSensors(const Scene& truth, const SimOptions& o);
 
   /// The first look from the start: a LiDAR scan and the down sensor.
   void Start(const Vec3& p, double yaw, ScanSink* sink);
-  /// After physics step `step`: the sensors due at it.
-  void Update(int64_t step, const Vec3& p, double yaw, ScanSink* sink);
+  /// After physics step `step`: the sensors due at it; `person`, if any, is seen too.
+  void Update(int64_t step, const Vec3& p, double yaw, ScanSink* sink,
+              const MovingObstacle* person = nullptr);
 
   const LidarModel& lidar() const { return lidar_; }
   /// The depth camera's model; depth_every() == 0 when there is none.
@@ -41,6 +45,8 @@ class SimSensors {
   int depth_every_ = 0;  // 0: no depth camera
   int down_every_ = 0;   // 0: no down sensor
   std::mt19937_64 rng_;  // range noise
+  double dt_;            // physics step [s]
+  const FaultOptions& faults_;
 };
 
 /// The down sensor's pose pitch: straight down [rad].

@@ -17,6 +17,8 @@ struct VehicleState {
   Vec3 p = Vec3::Zero();  ///< position, world frame [m]
   Vec3 v = Vec3::Zero();  ///< velocity, world frame [m/s]
   double yaw = 0.0;       ///< heading from +x toward +y [rad]
+  /// Age of the odometry that p, v and yaw come from, at t; 0: fresh [s].
+  double odom_age_s = 0.0;
 };
 
 /// Where range scans go (the live maps).
@@ -41,6 +43,9 @@ class Vehicle {
   virtual void Step(const Vec3& a, double yaw_goal, bool control, ScanSink* sink) = 0;
   /// Non-empty when the mission must end now (an operator's abort): the reason.
   virtual std::string StopReason() const { return ""; }
+  /// Whether the flight logic must brake and hold on stale scans or odometry itself (the
+  /// simulator); false for a vehicle that holds on them inside Step (a ROS link).
+  virtual bool NeedsLinkWatch() const { return false; }
 };
 
 }  // namespace asip
