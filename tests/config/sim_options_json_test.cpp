@@ -192,6 +192,60 @@ TEST(SimOptionsJson, ErrorsNameTheFileAndPath) {
   EXPECT_EQ(ErrorOf("[]"), "cfg.json: (top level): expected an object, got an array");
 }
 
+// Every key of the faults section changed from its default.
+FaultOptions ModifiedFaults() {
+  FaultOptions f;
+  EstimateOptions& e = f.estimate;
+  e.position_noise_m = 0.01, e.velocity_noise_m_s = 0.02, e.yaw_noise_rad = 0.005;
+  e.drift_m_per_sqrt_s = 0.004, e.jump_rate_hz = 0.05, e.jump_std_m = 0.03;
+  f.seed = 18446744073709551615ull;
+  f.lidar_dropout_at_s = 3, f.lidar_dropout_s = 1.5, f.depth_dropout_at_s = 4;
+  f.depth_dropout_s = 2, f.odom_lost_at_s = 7, f.odom_lost_s = 0.8;
+  f.scan_stale_after_s = 0.4, f.odom_stale_after_s = 0.25, f.land_after_s = 4;
+  f.land_speed_m_s = 0.2, f.gust_accel_m_s2 = 0.5, f.gust_rate_hz = 0.3, f.gust_duration_s = 1.5;
+  f.actuator_lag_s = 0.08, f.person_speed_m_s = 1.2, f.person_size_m = Vec3(0.4, 0.6, 1.7);
+  f.person_path = {Vec2(1, 2), Vec2(5, 2.5)}, f.person_yield_m = 0.8;
+  return f;
+}
+
+TEST(SimOptionsJson, FaultsRoundTripAndAreRecordedOnlyWhenSet) {
+  EXPECT_FALSE(SimOptionsToJson(SimOptions{}).contains("faults"));
+  SimOptions o;
+  o.faults = ModifiedFaults();
+  const Json j = SimOptionsToJson(o);
+  ASSERT_TRUE(j.contains("faults"));
+  std::vector<std::string> same;
+  SameLeaves(j.at("faults"), FaultOptionsToJson(FaultOptions{}), "faults", &same);
+  EXPECT_TRUE(same.empty()) << "not changed by ModifiedFaults(): " << same.front();
+  EXPECT_EQ(RoundTrip(o), j);
+  const SimOptions back = SimOptionsFromJson(
+      Json::parse(R"({"faults": {"lidar_dropout_s": 2, "person_path": [[1, 2], [3, 4]]}})"),
+      "cfg.json");
+  EXPECT_EQ(back.faults.lidar_dropout_s, 2.0);
+  ASSERT_EQ(back.faults.person_path.size(), 2u);
+  EXPECT_EQ(back.faults.person_path[1], Vec2(3, 4));
+  EXPECT_EQ(back.faults.scan_stale_after_s, 0.3);  // absent keys keep their defaults
+}
+
+TEST(SimOptionsJson, FaultErrorsNameTheFileAndPath) {
+  EXPECT_EQ(ErrorOf(R"({"faults": {"lidar_dropout_s": -1}})"),
+            "cfg.json: faults.lidar_dropout_s: -1 is outside [0, 10000000]");
+  EXPECT_EQ(ErrorOf(R"({"faults": {"scan_stale_after_s": 0}})"),
+            "cfg.json: faults.scan_stale_after_s: 0 is outside [0.001, 10000]");
+  EXPECT_EQ(ErrorOf(R"({"faults": {"person_size_m": [1, 2]}})"),
+            "cfg.json: faults.person_size_m: 2 numbers, expected 3 (x, y, height)");
+  EXPECT_EQ(ErrorOf(R"({"faults": {"person_path": 3}})"),
+            "cfg.json: faults.person_path: not an array");
+  EXPECT_EQ(ErrorOf(R"({"faults": {"person_path": [[1, 2], [3]]}})"),
+            "cfg.json: faults.person_path[1]: not a point [x, y]");
+  EXPECT_EQ(ErrorOf(R"({"faults": {"gust": 1}})")
+                .rfind("cfg.json: faults.gust: unknown key (expected one of: ", 0),
+            0u);
+  EXPECT_EQ(ErrorOf(R"({"faults": {"wind_accel": 1}})").rfind("cfg.json: faults.wind_accel: ", 0),
+            0u);
+  EXPECT_EQ(ErrorOf(R"({"faults": []})"), "cfg.json: faults: expected an object, got an array");
+}
+
 TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
   SimOptions base;
   base.uav.v_max_m_s = -1;  // beyond what a file can set

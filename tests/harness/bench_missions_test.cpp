@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <string>
+
+#include "harness/soak_faults.h"
 
 namespace asip {
 namespace {
@@ -49,6 +53,66 @@ TEST(MissionList, SoakDrawsAreReproducibleAndInRange) {
   EXPECT_LT(noisy, 140);
   o.seed = 43;
   EXPECT_NE(PlanMissionList(o)[0].scene_seed, a[0].scene_seed);
+}
+
+// With faults, the missions are those without (their own stream), each with a reproducible
+// draw near its probabilities.
+TEST(MissionList, SoakFaultDrawsLeaveTheMissionsAlone) {
+  MissionBenchOptions o;
+  o.missions = 400;
+  o.seed = 7;
+  const std::vector<MissionSample> plain = PlanMissionList(o);
+  o.faults = true;
+  const std::vector<MissionSample> a = PlanMissionList(o), b = PlanMissionList(o);
+  std::map<std::string, int> drawn;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].scene_seed, plain[i].scene_seed);
+    EXPECT_EQ(a[i].obstacles, plain[i].obstacles);
+    EXPECT_EQ(a[i].noise_std_m, plain[i].noise_std_m);
+    EXPECT_EQ(a[i].first_viewpoint, plain[i].first_viewpoint);
+    EXPECT_EQ(a[i].fault_names, b[i].fault_names);
+    EXPECT_EQ(FaultOptionsToJson(a[i].faults), FaultOptionsToJson(b[i].faults));
+    EXPECT_TRUE(plain[i].fault_names.empty());
+    EXPECT_EQ(a[i].faults.estimate.position_noise_m, 0.01);  // always on
+    for (const std::string& n : a[i].fault_names) ++drawn[n];
+    if (a[i].faults.lidar_dropout_s > 0) {
+      EXPECT_GE(a[i].faults.lidar_dropout_at_s, 5.0);
+      EXPECT_LE(a[i].faults.lidar_dropout_s, 3.0);
+    }
+  }
+  // Probabilities 0.5, 0.3, 0.3, 0.3 of 400: within about 4 standard deviations.
+  EXPECT_NEAR(drawn["drift"], 200, 40);
+  EXPECT_NEAR(drawn["lidar_dropout"], 120, 37);
+  EXPECT_NEAR(drawn["wind"], 120, 37);
+  EXPECT_NEAR(drawn["person"], 120, 37);
+  EXPECT_GT(drawn["odom_loss_landing"], 0);
+  EXPECT_LT(drawn["odom_loss_landing"], 30);
+}
+
+TEST(SoakFaults, PersonWalksBetweenTwoViewpointsOfTheWindow) {
+  Plan plan;
+  for (int k = 0; k < 10; ++k) {
+    Viewpoint v;
+    v.id = k;
+    v.p = Vec3(k, 2 * k, 1.5);
+    plan.viewpoints.push_back(v);
+  }
+  SoakFaultDraw d;
+  d.person_from = 0.05;  // the window's first of 4 viewpoints (3..6)
+  d.person_to = 0.99;    // its last
+  d.faults.person_speed_m_s = 1.0;
+  PlacePerson(plan, 3, 4, &d);
+  ASSERT_EQ(d.faults.person_path.size(), 2u);
+  EXPECT_EQ(d.faults.person_path[0], Vec2(3, 6));
+  EXPECT_EQ(d.faults.person_path[1], Vec2(6, 12));
+  SoakFaultDraw none;
+  none.faults.person_speed_m_s = 1.0;
+  PlacePerson(plan, 3, 4, &none);  // no fractions drawn: no person
+  EXPECT_EQ(none.faults.person_speed_m_s, 0.0);
+  EXPECT_EQ(SoakOutcome(false, false, ""), "completed");
+  EXPECT_EQ(SoakOutcome(false, true, ""), "timed out");
+  EXPECT_EQ(SoakOutcome(false, false, "odometry lost"), "landed");
+  EXPECT_EQ(SoakOutcome(true, false, ""), "crashed");
 }
 
 TEST(MissionList, RejectsBadCounts) {

@@ -2,11 +2,16 @@
 // statistics, the actuator lag and the gusts by hand, the walking person's walk, occlusion and
 // collision; and in closed-loop flight, the reaction each fault must trigger: brake and hold on
 // a sensor dropout and go on, hold on a short odometry loss, land in place on a long one.
+#include "sim/faults.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <map>
+#include <tuple>
 
-#include "sim/faults.h"
+#include "sim/live_maps.h"
 #include "sim/mission.h"
 #include "sim/moving_obstacle.h"
 #include "sim/sim_vehicle.h"
@@ -262,6 +267,59 @@ TEST(Faults, WindLagAndDriftFlyWithoutCollisionsAndCountOnTheTrueState) {
     const TrajectorySample& b = r.run.trajectory[k];
     EXPECT_LE((b.p - a.p).norm(), 1.1 * (b.t - a.t) + 1e-9) << b.t;
   }
+}
+
+// The person walks past a hovering UAV; each voxel the log-odds map held occupied on the person
+// must be free again (seen through by later rays) soon after the person left it. The figure is
+// in simulated seconds, the same on every machine.
+TEST(MovingObstacle, TheLiveLogOddsMapClearsTheVoxelsThePersonLeft) {
+  const Scene room = test::WithStart(test::RectRoom(10, 8), Vec3(5, 2, 1));
+  SimOptions o;
+  o.faults.person_speed_m_s = 1.2;
+  o.faults.person_path = {Vec2(2, 5), Vec2(8, 5)};
+  SimVehicle v(room, o);
+  LiveMaps maps(room, o);
+  v.Start(&maps);
+  const VoxelMap& m = maps.map();
+  // Per voxel: the last time it lay in the person's box, and whether it was ever occupied.
+  std::map<std::tuple<int, int, int>, double> left_at;
+  std::map<std::tuple<int, int, int>, double> cleared_after;
+  const int steps = 250;  // 5 s: once along the path
+  for (int k = 1; k <= steps; ++k) {
+    v.Step(Vec3::Zero(), kPi / 2, k % 5 == 0, &maps);
+    const double t = k * kDt;
+    const Aabb3 b = v.person().box();
+    for (double x = b.min.x(); x <= b.max.x(); x += 0.05) {
+      for (double y = b.min.y(); y <= b.max.y(); y += 0.05) {
+        for (double z = 0.3; z <= 1.7; z += 0.1) {
+          const Vec3i i = m.IndexOf(Vec3(x, y, z));
+          left_at[{i.x(), i.y(), i.z()}] = t;
+        }
+      }
+    }
+    for (const auto& [key, at] : left_at) {
+      const Vec3i i(std::get<0>(key), std::get<1>(key), std::get<2>(key));
+      if (at < t && m.StateAt(i) != VoxelState::kOccupied && !cleared_after.count(key)) {
+        cleared_after[key] = t - at;
+      }
+    }
+  }
+  // Voxels left at least 1.5 s before the end: all but a few that no later ray crosses are
+  // cleared, the slowest within 1.5 s.
+  double slowest = 0.0;
+  int checked = 0, stuck = 0;
+  for (const auto& [key, at] : left_at) {
+    if (at > steps * kDt - 1.5) continue;
+    const Vec3i i(std::get<0>(key), std::get<1>(key), std::get<2>(key));
+    ++checked;
+    stuck += m.StateAt(i) == VoxelState::kOccupied ? 1 : 0;
+    if (cleared_after.count(key)) slowest = std::max(slowest, cleared_after[key]);
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LT(stuck, checked / 100);
+  EXPECT_LT(slowest, 1.5);
+  std::cout << "slowest clearing of a voxel the person left: " << slowest << " s; " << stuck
+            << " of " << checked << " still occupied\n";
 }
 
 }  // namespace
