@@ -131,8 +131,8 @@ std::vector<MissionSample> PlanMissionList(const MissionBenchOptions& o) {
     s.first_viewpoint = Draw(rng, 0, 999999);  // a fraction, placed once the plan is known
     s.execution = o.sim.control.execution;
     if (o.faults) {
-      const SoakFaultDraw d = DrawSoakFaults(fault_rng, s.scene_seed * 104729 + 17 +
-                                                            static_cast<uint64_t>(i));
+      const SoakFaultDraw d =
+          DrawSoakFaults(fault_rng, s.scene_seed * 104729 + 17 + static_cast<uint64_t>(i));
       s.faults = d.faults;
       s.person_from = d.person_from;
       s.person_to = d.person_to;

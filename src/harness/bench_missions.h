@@ -78,8 +78,8 @@ struct MissionSample {
   double person_from = -1.0, person_to = -1.0;  ///< the person's path, as drawn (-1: none)
   /// "completed", "landed", "timed out" or "crashed".
   std::string outcome;
-  std::string stop_reason;  ///< why it ended early (a landing); "" for none
-  int link_holds = 0;       ///< brake-and-hold episodes on stale scans or odometry
+  std::string stop_reason;   ///< why it ended early (a landing); "" for none
+  int link_holds = 0;        ///< brake-and-hold episodes on stale scans or odometry
   double link_hold_s = 0.0;  ///< time spent in them [s]
   /// Least distance from the true UAV position to the walking person's box; -1: no person [m].
   double min_person_distance_m = -1.0;

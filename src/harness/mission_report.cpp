@@ -85,7 +85,8 @@ SoakFigures Figures(const MissionBenchReport& r) {
     if (s.crashed) continue;
     clr.push_back(s.min_clearance_m);
     cov += s.coverage;
-    if (s.min_person_distance_m >= 0 && (f.person_min < 0 || s.min_person_distance_m < f.person_min)) {
+    if (s.min_person_distance_m >= 0 &&
+        (f.person_min < 0 || s.min_person_distance_m < f.person_min)) {
       f.person_min = s.min_person_distance_m;
     }
   }

@@ -15,9 +15,9 @@ namespace asip {
 
 /// What one mission's draw asks for; the person's path is placed once the plan is known.
 struct SoakFaultDraw {
-  FaultOptions faults;        ///< all but the person's path
-  double person_from = -1.0;  ///< the person walks between the window's viewpoints at these
-  double person_to = -1.0;    ///< fractions of it; < 0: no person [-]
+  FaultOptions faults;             ///< all but the person's path
+  double person_from = -1.0;       ///< the person walks between the window's viewpoints at these
+  double person_to = -1.0;         ///< fractions of it; < 0: no person [-]
   std::vector<std::string> names;  ///< the faults drawn, e.g. "lidar_dropout"
 };
 

@@ -77,11 +77,11 @@ nlohmann::ordered_json FaultOptionsToJson(const FaultOptions& f) {
 
 void ValidateFaultOptions(const FaultOptions& f) {
   const EstimateOptions& e = f.estimate;
-  const double non_negative[] = {e.position_noise_m,  e.velocity_noise_m_s, e.yaw_noise_rad,
-                                 e.drift_m_per_sqrt_s, e.jump_rate_hz,      e.jump_std_m,
-                                 f.lidar_dropout_at_s, f.lidar_dropout_s,   f.depth_dropout_at_s,
-                                 f.depth_dropout_s,    f.odom_lost_at_s,    f.odom_lost_s,
-                                 f.gust_accel_m_s2,    f.gust_rate_hz,      f.actuator_lag_s,
+  const double non_negative[] = {e.position_noise_m,   e.velocity_noise_m_s, e.yaw_noise_rad,
+                                 e.drift_m_per_sqrt_s, e.jump_rate_hz,       e.jump_std_m,
+                                 f.lidar_dropout_at_s, f.lidar_dropout_s,    f.depth_dropout_at_s,
+                                 f.depth_dropout_s,    f.odom_lost_at_s,     f.odom_lost_s,
+                                 f.gust_accel_m_s2,    f.gust_rate_hz,       f.actuator_lag_s,
                                  f.person_speed_m_s,   f.person_yield_m};
   for (double v : non_negative) {
     if (!(v >= 0) || !std::isfinite(v)) {

@@ -48,7 +48,8 @@ struct FaultOptions {
   double gust_accel_m_s2 = 0.0;     ///< peak acceleration of the strongest gust; 0: no wind [m/s^2]
   double gust_rate_hz = 0.2;        ///< gusts per second (Poisson arrivals) [1/s]
   double gust_duration_s = 1.0;     ///< each gust: a half-sine of this length [s]
-  double actuator_lag_s = 0.0;  ///< first-order time constant of the applied acceleration; 0: none [s]
+  double actuator_lag_s =
+      0.0;  ///< first-order time constant of the applied acceleration; 0: none [s]
   /// A walking person (a box) at this speed through the scene; 0: none [m/s].
   double person_speed_m_s = 0.0;
   Vec3 person_size_m = Vec3(0.5, 0.5, 1.8);  ///< the person's box: x, y, height [m]

@@ -32,8 +32,8 @@ class LinkWatch : public ScanSink {
   const std::string& reason() const { return reason_; }
   /// After the landing: why the mission ended; "" before.
   const std::string& stop_reason() const { return stop_reason_; }
-  int holds() const { return holds_; }         ///< hold (or landing) episodes so far
-  double held_s() const { return held_s_; }    ///< time spent holding or landing [s]
+  int holds() const { return holds_; }       ///< hold (or landing) episodes so far
+  double held_s() const { return held_s_; }  ///< time spent holding or landing [s]
 
  private:
   // The reason to hold, "" for none.

@@ -40,9 +40,9 @@ struct SimResult {
   int motion_replans = 0;             ///< of which re-planned in motion for a blocked path
   int handovers = 0;                  ///< viewpoints flown to as stop-mode legs in cluster flight
   std::vector<double> replan_times_s;  ///< computation time of each plan made in motion [s]
-  std::string stop_reason;  ///< why the mission ended early (a landing); "" for none
-  int link_holds = 0;       ///< brake-and-hold episodes on stale scans or odometry
-  double link_hold_s = 0.0;  ///< time spent in them (holding or landing) [s]
+  std::string stop_reason;             ///< why the mission ended early (a landing); "" for none
+  int link_holds = 0;                  ///< brake-and-hold episodes on stale scans or odometry
+  double link_hold_s = 0.0;            ///< time spent in them (holding or landing) [s]
   /// Least distance from the true UAV position to the walking person [m]; infinity: none.
   double min_person_distance_m = std::numeric_limits<double>::infinity();
 };

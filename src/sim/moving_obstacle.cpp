@@ -12,7 +12,8 @@ MovingObstacle::MovingObstacle(const FaultOptions& f) : f_(f) {
   const std::vector<Vec2>& path = f.person_path;
   if (f.person_speed_m_s > 0 && path.size() >= 2) {
     arc_.push_back(0.0);
-    for (size_t i = 1; i < path.size(); ++i) arc_.push_back(arc_.back() + (path[i] - path[i - 1]).norm());
+    for (size_t i = 1; i < path.size(); ++i)
+      arc_.push_back(arc_.back() + (path[i] - path[i - 1]).norm());
     active_ = arc_.back() > 0;
     at_ = path.front();
   }
@@ -23,8 +24,8 @@ Vec2 MovingObstacle::PointAt(double s) const {
   double u = std::fmod(s, 2.0 * length);
   if (u > length) u = 2.0 * length - u;  // walking back
   const std::vector<Vec2>& path = f_.person_path;
-  const size_t i = static_cast<size_t>(
-      std::upper_bound(arc_.begin(), arc_.end(), u) - arc_.begin());
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), u) - arc_.begin());
   if (i >= arc_.size()) return path.back();
   const double seg = arc_[i] - arc_[i - 1];
   const double w = seg > 0 ? (u - arc_[i - 1]) / seg : 0.0;

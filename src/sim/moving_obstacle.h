@@ -27,7 +27,7 @@ class MovingObstacle {
   /// Shortens the rays of `scan` that enter the box to returns on it.
   void Occlude(Scan* scan) const;
   const Vec2& position() const { return at_; }  ///< the box's floor centre [m]
-  double walked_m() const { return walked_; }    ///< distance walked so far [m]
+  double walked_m() const { return walked_; }   ///< distance walked so far [m]
 
  private:
   // The floor point at arc length s of the back-and-forth walk.

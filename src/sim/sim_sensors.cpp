@@ -13,7 +13,9 @@ namespace {
 constexpr double kDownRangeMin = 0.05;
 
 // Whether t lies in the window [at, at + length).
-bool InWindow(double t, double at, double length) { return length > 0 && t >= at && t < at + length; }
+bool InWindow(double t, double at, double length) {
+  return length > 0 && t >= at && t < at + length;
+}
 
 // The scan with the person's box in view, into sink.
 void Emit(Scan scan, ScanSink::Sensor sensor, const MovingObstacle* person, ScanSink* sink) {
@@ -28,7 +30,8 @@ int StepsPer(double base_hz, double hz) {
 }
 
 SimSensors::SimSensors(const Scene& truth, const SimOptions& o)
-    : world_(BuildSensorWorld(truth, WorldKind::kTrue)), rng_(o.sensors.noise_seed),
+    : world_(BuildSensorWorld(truth, WorldKind::kTrue)),
+      rng_(o.sensors.noise_seed),
       dt_(1.0 / o.control.physics_hz),
       faults_(o.faults) {
   const SimSensorOptions& s = o.sensors;

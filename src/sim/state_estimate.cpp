@@ -14,12 +14,11 @@ Vec3 GaussianVec(std::mt19937_64& rng, double std) {
 
 }  // namespace
 
-StateEstimator::StateEstimator(const FaultOptions& f, double dt)
-    : f_(f), dt_(dt), rng_(f.seed) {
+StateEstimator::StateEstimator(const FaultOptions& f, double dt) : f_(f), dt_(dt), rng_(f.seed) {
   const EstimateOptions& e = f.estimate;
-  exact_ = !(e.position_noise_m > 0 || e.velocity_noise_m_s > 0 || e.yaw_noise_rad > 0 ||
-             e.drift_m_per_sqrt_s > 0 || (e.jump_rate_hz > 0 && e.jump_std_m > 0) ||
-             f.odom_lost_s > 0);
+  exact_ =
+      !(e.position_noise_m > 0 || e.velocity_noise_m_s > 0 || e.yaw_noise_rad > 0 ||
+        e.drift_m_per_sqrt_s > 0 || (e.jump_rate_hz > 0 && e.jump_std_m > 0) || f.odom_lost_s > 0);
 }
 
 VehicleState StateEstimator::Estimate(const VehicleState& truth) {
