@@ -98,6 +98,7 @@ void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   run.metrics["replacement_viewpoints"] = r->replacements.size();
   run.metrics["replacements"] = replacements;
   run.metrics["wall_time_s"] = r->wall_time_s;
+  if (!r->stop_reason.empty()) run.metrics["stop_reason"] = r->stop_reason;
 }
 
 }  // namespace
@@ -188,6 +189,8 @@ SimResult RunMission(const Scene& truth, const Plan& plan, const SimOptions& giv
   const SimOptions options = WithPlanCamera(given, plan);
   SimVehicle vehicle(truth, options);
   SimResult r = Fly(truth, plan, options, &vehicle);
+  vehicle.TrueTrajectory(&r.run.trajectory);  // coverage and length on the true state
+  r.min_person_distance_m = vehicle.min_person_distance_m();
   r.collisions = vehicle.collisions();
   r.min_clearance_m = std::isfinite(vehicle.min_clearance_m()) ? vehicle.min_clearance_m() : 0.0;
   r.wall_time_s =

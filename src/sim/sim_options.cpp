@@ -64,6 +64,7 @@ void ValidateSimOptions(const SimOptions& o) {
     throw std::invalid_argument("simulate: LiDAR beam counts must be positive");
   }
   ValidateCoverageRepairOptions(o.repair);
+  ValidateFaultOptions(o.faults);
 }
 
 // The keys are flat (a run's settings.sim, and the --sim-config files made from one), in the
@@ -127,6 +128,9 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["follow"] = {{"v_ref", c.follow.v_ref}, {"a_ref", c.follow.a_ref}};
   j["map"] = VoxelMapOptionsToJson(o.map);
   j["repair"] = CoverageRepairOptionsToJson(o.repair);
+  // Only when set: the runs without faults keep the keys they have always had.
+  nlohmann::ordered_json faults = FaultOptionsToJson(o.faults);
+  if (faults != FaultOptionsToJson(FaultOptions{})) j["faults"] = std::move(faults);
   return j;
 }
 

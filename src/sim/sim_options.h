@@ -11,6 +11,7 @@
 #include "sensing/camera.h"
 #include "sensing/voxel_map.h"
 #include "sim/coverage_repair.h"
+#include "sim/faults.h"
 #include "sim/leg_planner.h"
 #include "sim/map_field.h"
 #include "sim/path_follow.h"
@@ -125,6 +126,7 @@ struct SimOptions {
   MapFieldOptions field;       ///< the live map's distance window
   CoverageRepairOptions repair;  ///< replacement viewpoints for skipped and blocked ones
   VoxelMapOptions map;           ///< the live occupancy map
+  FaultOptions faults;           ///< the odometry estimate's errors and the faults (all off)
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;

@@ -130,7 +130,9 @@ TEST_F(RepairTest, ReplacementsKeepClearAndSeeTheCellsTheyClaim) {
     EXPECT_GE(field.Distance(v.p), 0.3 + o.clearance_m);
     EXPECT_FALSE(AnyOccupiedWithin(hits_, v.p, 0.3 + o.clearance_m));
     EXPECT_GE(found[k].cells, o.min_cells);
-    if (k > 0) EXPECT_LE(found[k].cells, found[k - 1].cells);
+    if (k > 0) {
+      EXPECT_LE(found[k].cells, found[k - 1].cells);
+    }
     // It sees, through the box's voxels, at least the cells it claims of those lost.
     std::vector<uint32_t> seen;
     vis.SeenCells(CameraPose{v.p, v.yaw, 0.0}, &seen);
@@ -219,7 +221,9 @@ TEST(Mission, ViewpointInsideHiddenBoxIsReplaced) {
     // turns on the approach and sees most of it already. Repair never costs coverage.
     EXPECT_GE(with_repair, 600) << ToString(mode);
     EXPECT_GE(with_repair, without_repair - 50) << ToString(mode);
-    if (mode == ExecutionMode::kStop) EXPECT_GT(with_repair, without_repair + 200);
+    if (mode == ExecutionMode::kStop) {
+      EXPECT_GT(with_repair, without_repair + 200);
+    }
     std::printf("%s: wall cells seen %d with repair, %d without\n", ToString(mode).c_str(),
                 with_repair, without_repair);
   }
