@@ -118,7 +118,7 @@ function loop(points, z) {
 // Coverage rectangles (7 numbers each: a.x, a.y, b.x, b.y, z0, z1, state), facing the right
 // of a -> b; only their front is drawn, so that near boundary walls do not hide the inside.
 const stateColour = ['unseen', 'under_half', 'over_half', 'seen', 'target'].map(colour);
-function quadMesh(flat) {
+function quadMesh(flat, palette = stateColour) {
   const n = flat.length / 7;
   const pos = new Float32Array(n * 12), col = new Float32Array(n * 12);
   const index = new Uint32Array(n * 6);
@@ -127,7 +127,7 @@ function quadMesh(flat) {
     pos.set([ax, ay, z0, bx, by, z0, bx, by, z1, ax, ay, z1], 12 * i);
     const len = Math.hypot(bx - ax, by - ay) || 1;
     const f = shade((by - ay) / len, -(bx - ax) / len);
-    const c = stateColour[s];
+    const c = palette[s];
     for (let k = 0; k < 4; ++k) col.set([c.r * f, c.g * f, c.b * f], 12 * i + 3 * k);
     index.set([4 * i, 4 * i + 1, 4 * i + 2, 4 * i, 4 * i + 2, 4 * i + 3], 6 * i);
   }
@@ -140,6 +140,12 @@ function quadMesh(flat) {
 group('cells').add(quadMesh(data.cell_quads));
 group('columns').add(quadMesh(data.column_quads));
 layers.columns.visible = false;
+// The GSD layer (a plan or run only): cells coloured by the band of their best view's GSD.
+if (data.gsd) {
+  group('gsd').add(quadMesh(data.gsd_quads, data.gsd.colours.map((c) => new THREE.Color(c))));
+  layers.gsd.visible = data.gsd.shown;
+  if (data.gsd.shown) layers.cells.visible = false;
+}
 
 // Hidden obstacles: translucent boxes with dashed-looking edges.
 if (data.obstacles.length > 0) {
@@ -276,13 +282,19 @@ entry('walls (reference map)', { fill: css('wall') }, ['walls']);
 if (data.input === 'scene') {
   entry('target face (to inspect)', { fill: css('target') }, ['cells']);
 } else {
-  const both = { radio: 'coverage', others: ['cells', 'columns'] };
+  const both = { radio: 'coverage', others: data.gsd ? ['cells', 'columns', 'gsd'] : ['cells', 'columns'] };
   entry('coverage per cell', null, ['cells'], both);
   entry('target cell, seen', { fill: css('seen') }, [], { sub: true });
   entry('target cell, unseen', { fill: css('unseen') }, [], { sub: true });
   entry('coverage per column (as the top view)', null, ['columns'], both);
   entry('partly seen (over half)', { fill: css('over_half') }, [], { sub: true });
   entry('partly seen (under half)', { fill: css('under_half') }, [], { sub: true });
+  if (data.gsd) {
+    entry(`GSD of the best view (reference ${data.gsd.reference_mm} mm/px)`, null, ['gsd'], both);
+    data.gsd.labels.forEach((text, b) => {
+      entry(text, { fill: data.gsd.colours[b] }, [], { sub: true });
+    });
+  }
 }
 if (layers.obstacles) {
   entry('hidden obstacle (not in map)', { fill: css('obstacle'), border: css('obstacle_edge'),

@@ -16,6 +16,7 @@ void AddRender(CLI::App& app) {
       "render", "Draw a scene, with a plan or run on it: SVG or PNG top view, or HTML 3D viewer");
   struct Args {
     std::string scene, input, out, title;
+    double gsd_mm = 0.0;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
@@ -25,6 +26,11 @@ void AddRender(CLI::App& app) {
                   "3D viewer)")
       ->required();
   cmd->add_option("--title", a->title, "Caption (default: the input file names)");
+  cmd->add_option("--gsd-mm", a->gsd_mm,
+                  "Colour the target faces by the GSD of their best view against this, mm/px, "
+                  "and count coverage at it (0: by coverage)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   cmd->callback([a] {
     const Scene scene = LoadScene(a->scene);
     std::string title = a->title;
@@ -38,7 +44,9 @@ void AddRender(CLI::App& app) {
       const PlanOrRun input = LoadPlanOrRun(a->input);
       const auto& settings = std::holds_alternative<Plan>(input) ? std::get<Plan>(input).settings
                                                                  : std::get<Run>(input).settings;
-      WriteFigure(a->out, scene, &input, EvalOptionsFromFile(settings, {}, a->input), title);
+      EvalOptions eval = EvalOptionsFromFile(settings, {}, a->input);
+      eval.gsd_max_mm = a->gsd_mm;
+      WriteFigure(a->out, scene, &input, eval, title);
     }
     std::cout << "wrote " << a->out << "\n";
   });

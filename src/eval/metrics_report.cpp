@@ -3,18 +3,36 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "common/files.h"
 #include "formats/json_util.h"
 #include "sensing/camera.h"
 
 namespace asip {
+namespace {}  // namespace
+
+nlohmann::ordered_json GsdHistogramToJson(const GsdHistogram& h) {
+  nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+  for (const GsdBin& b : h.bins) {
+    nlohmann::ordered_json to = nullptr;  // the open last bin
+    if (std::isfinite(b.to_mm)) to = b.to_mm;
+    bins.push_back({{"from_mm", b.from_mm}, {"to_mm", to}, {"cells", b.cells}, {"share", b.share}});
+  }
+  return {{"bin_mm", kGsdBinMm},
+          {"bins", bins},
+          {"unseen_cells", h.unseen_cells},
+          {"unseen_share", h.unseen_share}};
+}
+
 namespace {
 
 nlohmann::ordered_json GsdToJson(const GsdSummary& g) {
   return {{"limit_mm", g.limit_mm},
           {"median_mm", g.median_mm},
           {"p95_mm", g.p95_mm},
-          {"mean_incidence_deg", g.mean_incidence_deg}};
+          {"mean_incidence_deg", g.mean_incidence_deg},
+          {"histogram", GsdHistogramToJson(g.histogram)}};
 }
 
 std::string FormatGsd(const GsdSummary& g, double coverage_any_gsd, int width) {

@@ -10,6 +10,9 @@
 
 namespace asip {
 
+/// {"bin_mm", "bins": [{"from_mm", "to_mm" (null for the open last bin), "cells", "share"}],
+/// "unseen_cells", "unseen_share"}.
+nlohmann::ordered_json GsdHistogramToJson(const GsdHistogram& h);
 nlohmann::ordered_json PlanMetricsToJson(const PlanMetrics& m);
 nlohmann::ordered_json RunMetricsToJson(const RunMetrics& m);
 std::string FormatPlanMetrics(const PlanMetrics& m);

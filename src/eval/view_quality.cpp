@@ -19,6 +19,72 @@ double GroundSamplingMm(const CameraModel& camera, const Vec3& p, const Vec3& q,
   return cos_inc > 0 ? 1000.0 * pixel_m / cos_inc : std::numeric_limits<double>::infinity();
 }
 
+GsdHistogram HistogramGsd(const TargetSurface& surface, const std::vector<float>& gsd_mm) {
+  GsdHistogram h;
+  const double total = surface.TotalArea();
+  std::vector<GsdBin> bins(kGsdMaxBins);
+  for (int k = 0; k < kGsdMaxBins; ++k) {
+    bins[k].from_mm = kGsdBinMm * k;
+    bins[k].to_mm =
+        k + 1 < kGsdMaxBins ? kGsdBinMm * (k + 1) : std::numeric_limits<double>::infinity();
+  }
+  int last = -1;
+  double unseen_area = 0.0;
+  for (size_t i = 0; i < gsd_mm.size(); ++i) {
+    const double area = surface.CellArea(i);
+    if (!std::isfinite(gsd_mm[i])) {
+      ++h.unseen_cells;
+      unseen_area += area;
+      continue;
+    }
+    const int k = std::min(kGsdMaxBins - 1, static_cast<int>(std::floor(gsd_mm[i] / kGsdBinMm)));
+    ++bins[k].cells;
+    bins[k].share += area;
+    last = std::max(last, k);
+  }
+  bins.resize(last + 1);
+  for (GsdBin& b : bins) b.share = total > 0 ? b.share / total : 0.0;
+  h.bins = std::move(bins);
+  h.unseen_share = total > 0 ? unseen_area / total : 0.0;
+  return h;
+}
+
+GsdHistogram MeanGsdHistogram(const std::vector<GsdHistogram>& histograms) {
+  GsdHistogram mean;
+  if (histograms.empty()) return mean;
+  const double n = static_cast<double>(histograms.size());
+  for (const GsdHistogram& h : histograms) {
+    if (h.bins.size() > mean.bins.size()) {
+      const size_t from = mean.bins.size();
+      mean.bins.resize(h.bins.size());
+      for (size_t k = from; k < h.bins.size(); ++k) {
+        mean.bins[k].from_mm = h.bins[k].from_mm;
+        mean.bins[k].to_mm = h.bins[k].to_mm;
+      }
+    }
+    for (size_t k = 0; k < h.bins.size(); ++k) {
+      mean.bins[k].cells += h.bins[k].cells;
+      mean.bins[k].share += h.bins[k].share / n;
+    }
+    mean.unseen_cells += h.unseen_cells;
+    mean.unseen_share += h.unseen_share / n;
+  }
+  return mean;
+}
+
+GsdBand BandOfGsd(double gsd_mm, double reference_mm) {
+  if (!std::isfinite(gsd_mm)) return GsdBand::kUnseen;
+  const std::vector<double> edges = GsdBandEdges(reference_mm);
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (gsd_mm <= edges[k]) return static_cast<GsdBand>(k);
+  }
+  return GsdBand::kTooCoarse;
+}
+
+std::vector<double> GsdBandEdges(double reference_mm) {
+  return {0.5 * reference_mm, reference_mm, 1.5 * reference_mm, 2.0 * reference_mm};
+}
+
 GsdSummary SummariseGsd(const TargetSurface& surface, const std::vector<float>& gsd_mm,
                         const std::vector<float>& incidence_deg, double limit_mm) {
   GsdSummary s;
@@ -47,6 +113,7 @@ GsdSummary SummariseGsd(const TargetSurface& surface, const std::vector<float>& 
     s.median_mm = rank(0.5);
     s.p95_mm = rank(0.95);
   }
+  s.histogram = HistogramGsd(surface, gsd_mm);
   return s;
 }
 

@@ -78,13 +78,15 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
                             m.gsd.coverage_at_limit,
                             m.gsd.mean_incidence_deg,
                             m.gsd.median_mm,
-                            area_at_gsd > 0 ? m.flight_time_s / area_at_gsd : 0.0};
+                            area_at_gsd > 0 ? m.flight_time_s / area_at_gsd : 0.0,
+                            m.gsd.histogram};
         report.samples.push_back(s);
         if (progress) progress(++done, total, s);
       }
     }
     for (const std::string& method : methods) {
       std::vector<double> cov, len, dyaw, t, nv, ft, cg, inc, gm, spm;
+      std::vector<GsdHistogram> hist;
       for (const auto& s : report.samples) {
         if (s.config != config || s.method != method) continue;
         cov.push_back(s.coverage);
@@ -97,6 +99,7 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
         inc.push_back(s.mean_incidence_deg);
         gm.push_back(s.gsd_median_mm);
         spm.push_back(s.s_per_m2_at_gsd);
+        hist.push_back(s.gsd_histogram);
       }
       GlobalBenchRow r;
       r.config = config;
@@ -113,6 +116,7 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
       r.mean_incidence_deg_mean = MeanStd(inc).first;
       r.gsd_median_mm_mean = MeanStd(gm).first;
       r.s_per_m2_at_gsd_mean = MeanStd(spm).first;
+      r.gsd_histogram = MeanGsdHistogram(hist);
       report.rows.push_back(r);
     }
     SetBaselineRatios(config, &report.rows);

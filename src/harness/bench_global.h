@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/view_quality.h"
 #include "global/planner.h"
 
 namespace asip {
@@ -32,6 +33,7 @@ struct GlobalBenchSample {
   double mean_incidence_deg = 0.0;  ///< best views of the cells covered at that GSD [deg]
   double gsd_median_mm = 0.0;       ///< median best-view GSD of the seen cells [mm/px]
   double s_per_m2_at_gsd = 0.0;     ///< flight time per m^2 covered at that GSD [s/m^2]
+  GsdHistogram gsd_histogram;       ///< best-view GSD of the target cells
 };
 
 struct GlobalBenchRow {
@@ -44,6 +46,7 @@ struct GlobalBenchRow {
   double flight_time_s_mean = 0, flight_time_s_std = 0;
   double coverage_at_gsd_mean = 0, coverage_at_gsd_std = 0;
   double mean_incidence_deg_mean = 0, gsd_median_mm_mean = 0, s_per_m2_at_gsd_mean = 0;
+  GsdHistogram gsd_histogram;  ///< MeanGsdHistogram of the samples'
   /// Ratios of the means to the better baseline's in the config (the lower of fc-style and
   /// hcpp-style for each figure); 0 when neither baseline was run.
   double flight_time_ratio = 0, dyaw_ratio = 0, length_ratio = 0;

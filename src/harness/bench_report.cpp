@@ -7,6 +7,7 @@
 #include <ostream>
 #include <thread>
 
+#include "eval/metrics_report.h"
 #include "global/planning_context.h"
 
 namespace asip {
@@ -72,6 +73,7 @@ nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
                     {"mean_incidence_deg_mean", r.mean_incidence_deg_mean},
                     {"gsd_median_mm_mean", r.gsd_median_mm_mean},
                     {"flight_s_per_m2_at_gsd_mean", r.s_per_m2_at_gsd_mean},
+                    {"gsd_histogram", GsdHistogramToJson(r.gsd_histogram)},
                     {"flight_time_ratio", r.flight_time_ratio},
                     {"dyaw_ratio", r.dyaw_ratio},
                     {"length_ratio", r.length_ratio}});
@@ -90,7 +92,8 @@ nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
                        {"coverage_at_gsd", s.coverage_at_gsd},
                        {"mean_incidence_deg", s.mean_incidence_deg},
                        {"gsd_median_mm", s.gsd_median_mm},
-                       {"flight_s_per_m2_at_gsd", s.s_per_m2_at_gsd}});
+                       {"flight_s_per_m2_at_gsd", s.s_per_m2_at_gsd},
+                       {"gsd_histogram", GsdHistogramToJson(s.gsd_histogram)}});
   }
   return {{"machine", MachineInfo()},
           {"settings",

@@ -13,6 +13,15 @@
 
 namespace asip {
 
+namespace {
+
+// ", at GSD <= G mm/px" when the coverage counts a GSD limit.
+std::string GsdNote(const EvalOptions& eval) {
+  return eval.gsd_max_mm > 0 ? fmt::format(", at GSD <= {:g} mm/px", eval.gsd_max_mm) : "";
+}
+
+}  // namespace
+
 FigureCoverage EvaluateForFigure(const Scene& scene, const PlanOrRun* input,
                                  const EvalOptions& eval) {
   FigureCoverage fc;
@@ -26,17 +35,25 @@ FigureCoverage EvaluateForFigure(const Scene& scene, const PlanOrRun* input,
         fmt::format("{} walls, {} obstacles", scene.walls.size(), scene.obstacles.size()));
   } else if (const Plan* plan = std::get_if<Plan>(input)) {
     const PlanMetrics m = EvaluatePlan(scene, *plan, eval, &map);
-    notes.push_back(fmt::format("coverage {:.2f} % (reference map)", 100 * m.coverage));
+    notes.push_back(
+        fmt::format("coverage {:.2f} % (reference map{})", 100 * m.coverage, GsdNote(eval)));
     notes.push_back(fmt::format("length {:.1f} m", m.length_m));
     notes.push_back(fmt::format("mean |dyaw| {:.3f} rad", m.mean_abs_dyaw_rad));
     notes.push_back(fmt::format("{} viewpoints", m.n_viewpoints));
   } else {
     const Run& run = std::get<Run>(*input);
     const RunMetrics m = EvaluateRun(scene, run, eval, &map);
-    notes.push_back(fmt::format("coverage {:.2f} % (true world)", 100 * m.coverage));
+    notes.push_back(
+        fmt::format("coverage {:.2f} % (true world{})", 100 * m.coverage, GsdNote(eval)));
     notes.push_back(fmt::format("length {:.1f} m, {:.0f} s", m.length_m, m.duration_s));
     notes.push_back(fmt::format("min clearance {:.2f} m", m.min_clearance_m));
     notes.push_back(fmt::format("collisions {}", m.collisions));
+  }
+  if (input != nullptr && eval.gsd_max_mm > 0) {
+    fc.gsd_reference_mm = eval.gsd_max_mm;
+    GsdSummary g = SummariseGsd(map.surface, map.gsd_mm, map.incidence_deg, eval.gsd_max_mm);
+    notes.push_back(
+        fmt::format("GSD median {:.2f}, 95th percentile {:.2f} mm/px", g.median_mm, g.p95_mm));
   }
   return fc;
 }
@@ -55,6 +72,7 @@ Prepared Prepare(const FigureCoverage& fc, const PlanOrRun* input, const std::st
   p.ro.notes = fc.notes;
   p.layers.coverage = &fc.map;
   p.layers.targets_only = fc.targets_only;
+  p.layers.gsd_reference_mm = fc.gsd_reference_mm;
   if (input == nullptr) return p;
   if (const Plan* plan = std::get_if<Plan>(input)) {
     p.layers.plan = plan;

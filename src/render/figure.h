@@ -18,11 +18,14 @@ struct FigureCoverage {
   CoverageMap map;
   bool targets_only = false;       ///< no input: faces drawn as targets, not seen / unseen
   std::vector<std::string> notes;  ///< e.g. "coverage 99.12 % (reference map)"
+  /// eval.gsd_max_mm: > 0 colours the faces by GSD band against it (RenderLayers) [mm/px]
+  double gsd_reference_mm = 0.0;
 };
 FigureCoverage EvaluateForFigure(const Scene& scene, const PlanOrRun* input,
                                  const EvalOptions& eval);
 
-/// SVG text of the figure. `input` may be null (scene only).
+/// SVG text of the figure. `input` may be null (scene only). With eval.gsd_max_mm > 0 the
+/// coverage counts cells at that GSD and the faces are coloured by GSD band against it.
 std::string RenderFigureSvg(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
                             const std::string& title);
 

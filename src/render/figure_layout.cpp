@@ -104,6 +104,23 @@ void ParseHexColour(const std::string& hex, double* r, double* g, double* b) {
   }
 }
 
+std::vector<std::string> GsdBandLabels(double reference_mm) {
+  const std::vector<double> e = GsdBandEdges(reference_mm);
+  return {
+      fmt::format("GSD <= {:g} mm/px", e[0]),        fmt::format("{:g} to {:g} mm/px", e[0], e[1]),
+      fmt::format("{:g} to {:g} mm/px", e[1], e[2]), fmt::format("{:g} to {:g} mm/px", e[2], e[3]),
+      fmt::format("over {:g} mm/px", e[3]),          "unseen"};
+}
+
+GsdBand ColumnGsdBand(const std::vector<float>& gsd_mm, size_t column, int rows,
+                      double reference_mm) {
+  std::vector<float> g(gsd_mm.begin() + static_cast<std::ptrdiff_t>(column * rows),
+                       gsd_mm.begin() + static_cast<std::ptrdiff_t>((column + 1) * rows));
+  std::sort(g.begin(), g.end());  // infinity (unseen) last
+  const size_t k = static_cast<size_t>(std::ceil(0.9 * static_cast<double>(rows)));
+  return BandOfGsd(g[std::clamp<size_t>(k, 1, g.size()) - 1], reference_mm);
+}
+
 namespace {
 
 // Pen of the planned path: dashed under a flown trajectory, solid alone.
@@ -142,8 +159,12 @@ void DrawCoverage(const RenderLayers& layers, const Frame& f, FigureCanvas& c) {
     const Vec2 off = face.normal * (0.5 * face_px / f.scale());
     const Vec2 a = col.xy - 0.5 * col.width * dir + off;
     const Vec2 b = col.xy + 0.5 * col.width * dir + off;
-    const std::string colour = layers.targets_only ? std::string(kTargetColour)
-                                                   : SeenColour(static_cast<double>(n) / rows);
+    std::string colour = layers.targets_only ? std::string(kTargetColour)
+                                             : SeenColour(static_cast<double>(n) / rows);
+    if (!layers.targets_only && layers.gsd_reference_mm > 0) {
+      colour = kGsdBands[static_cast<int>(
+          ColumnGsdBand(layers.coverage->gsd_mm, k, rows, layers.gsd_reference_mm))];
+    }
     Segment(c, f.P(a), f.P(b), {colour, face_px, {}});
   }
 }
@@ -231,6 +252,9 @@ double DrawLegend(const Scene& scene, const RenderLayers& layers, const RenderOp
   label("wall (reference map)");
   if (layers.coverage && layers.targets_only) {
     line_entry({kTargetColour, 5, {}}, "target face (to inspect)");
+  } else if (layers.coverage && layers.gsd_reference_mm > 0) {
+    const std::vector<std::string> labels = GsdBandLabels(layers.gsd_reference_mm);
+    for (int b = 0; b < kGsdBandCount; ++b) line_entry({kGsdBands[b], 5, {}}, labels[b]);
   } else if (layers.coverage) {
     line_entry({kSeen, 5, {}}, "target face, seen");
     line_entry({kOverHalf, 5, {}}, "partly seen (over half)");

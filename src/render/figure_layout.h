@@ -25,6 +25,10 @@ struct RenderLayers {
   bool targets_only = false;              ///< draw coverage's faces in one colour (no plan)
   const Plan* plan = nullptr;             ///< viewpoints and planned path
   const std::vector<TrajectorySample>* trajectory = nullptr;  ///< executed path
+  /// > 0: target faces coloured by the GSD band (eval/view_quality.h) of each column's cell at
+  /// the 90th percentile of best GSD (nearest rank, unseen cells last) against this [mm/px];
+  /// 0: by the share of cells seen.
+  double gsd_reference_mm = 0.0;
 };
 
 /// Fill of a shape: a "#rrggbb" colour ("none": no fill) and its opacity in [0, 1].
@@ -75,7 +79,18 @@ inline constexpr const char* kObstacleEdge = "#b35c00";
 inline constexpr const char* kViewpoint = "#1f4e9c";
 inline constexpr const char* kTrajectory = "#2ca02c";    ///< the flown path, or the plan's path
 inline constexpr const char* kPlannedFlown = "#7aa6c2";  ///< the plan's path under a flight
+/// Per GsdBand (fine, within, near, coarse, too coarse, unseen).
+inline constexpr const char* kGsdBands[] = {"#1a9850", "#91cf60", "#fee08b",
+                                            "#fc8d59", "#d73027", "#7b3294"};
 }  // namespace figure_colours
+
+/// Legend labels of the GSD bands against reference_mm, per GsdBand: "<= 1 mm/px", ...
+std::vector<std::string> GsdBandLabels(double reference_mm);
+
+/// The band of a column of cells (cells k * rows .. k * rows + rows - 1 of `gsd_mm`): that of
+/// the 90th percentile of their best GSD, nearest rank, unseen cells counted as the largest.
+GsdBand ColumnGsdBand(const std::vector<float>& gsd_mm, size_t column, int rows,
+                      double reference_mm);
 
 /// Colour of a target face whose cells are seen in the share f in [0, 1]: seen (f = 1),
 /// over half, under half, unseen (f = 0).

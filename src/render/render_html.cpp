@@ -28,13 +28,28 @@ Json Points(const Polyline2& pts) {
   return a;
 }
 
-Json Quads(const std::vector<WallQuad>& quads) {
+// Flat, 7 numbers per rectangle; the last is the state, or the band when `bands`.
+Json Quads(const std::vector<WallQuad>& quads, bool bands = false) {
   Json a = Json::array();
   for (const WallQuad& q : quads) {
     for (double v : {q.a.x(), q.a.y(), q.b.x(), q.b.y(), q.z0, q.z1}) a.push_back(Mm(v));
-    a.push_back(static_cast<int>(q.state));
+    a.push_back(bands ? q.band : static_cast<int>(q.state));
   }
   return a;
+}
+
+// The GSD layer: bands of the cells against the reference, their colours and labels.
+void AddGsdLayer(const CoverageMap& map, double reference_mm, bool shown, const WallQuadOptions& qo,
+                 Json& d) {
+  const std::vector<WallQuad> quads = GsdQuads(map, reference_mm, qo);
+  d["gsd_quads"] = Quads(quads, true);
+  Json colours = Json::array();
+  for (const char* c : figure_colours::kGsdBands) colours.push_back(c);
+  d["gsd"] = {{"reference_mm", reference_mm},
+              {"shown", shown},
+              {"colours", colours},
+              {"labels", GsdBandLabels(reference_mm)}};
+  d["counts"]["gsd_quads"] = quads.size();
 }
 
 void AppendXyz(Json& a, const Vec3& p) {
@@ -173,6 +188,10 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
                  {"path_points", flight.path.size() / 3},
                  {"trajectory_points", flight.traj_points},
                  {"viewpoints", flight.vps.size() / 5}};
+  if (!fc.targets_only) {
+    const bool shown = fc.gsd_reference_mm > 0;
+    AddGsdLayer(fc.map, shown ? fc.gsd_reference_mm : options.gsd_reference_mm, shown, qo, d);
+  }
   return d;
 }
 

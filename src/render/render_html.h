@@ -18,6 +18,9 @@ struct HtmlViewerOptions {
   double face_offset_m = 0.02;        ///< coverage drawn this far in front of its face, m
   bool show_obstacles = true;         ///< draw the scene's hidden obstacles
   int max_trajectory_points = 20000;  ///< a longer trajectory is thinned evenly to this many
+  /// Reference GSD of the GSD layer when the evaluation sets no limit (eval.gsd_max_mm = 0;
+  /// the layer is then hidden at start), mm/px.
+  double gsd_reference_mm = 2.0;
 };
 
 /// The data the page draws, as it is embedded (JSON, lengths in m rounded to 1 mm):
@@ -26,7 +29,9 @@ struct HtmlViewerOptions {
 /// "colours", "cell_quads" and "column_quads" (flat, 7 numbers per rectangle: a.x, a.y, b.x,
 /// b.y, z0, z1, state as viewer_mesh.h), "path" and "trajectory" (flat x, y, z), "viewpoints"
 /// (flat x, y, z, yaw, pitch), "camera", "frustum_depth_m", "metrics" (caption lines) and
-/// "counts". `input` may be null (scene only); coverage is evaluated as for the figures.
+/// "counts"; with a plan or run also "gsd_quads" (as cell_quads, the last number the GsdBand)
+/// and "gsd" {"reference_mm", "shown", "colours", "labels"} (per band). `input` may be null
+/// (scene only); coverage is evaluated as for the figures.
 nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
                                   const EvalOptions& eval, const HtmlViewerOptions& options = {});
 

@@ -25,9 +25,16 @@ bool Touches(const Span& prev, const Span& next, double cell_size) {
   return prev.face == next.face && std::abs(next.t0 - prev.t1) <= 1e-6 * cell_size + 1e-9;
 }
 
+// A run's colour: a coverage state, and for GsdQuads a band (-1 otherwise).
+struct RunKey {
+  QuadState state = QuadState::kUnseen;
+  int band = -1;
+  bool operator==(const RunKey& o) const { return state == o.state && band == o.band; }
+};
+
 // The rectangle over [t0, t1] of a face, rows r0 .. r1 - 1, oriented to face its normal.
 WallQuad MakeQuad(const TargetSurface& ts, int face_index, double t0, double t1, int r0, int r1,
-                  QuadState state, double offset_m) {
+                  RunKey key, double offset_m) {
   const Face& face = ts.faces[face_index];
   const Vec2 dir = (face.b - face.a).normalized();
   const Vec2 off = face.normal * offset_m;
@@ -38,14 +45,15 @@ WallQuad MakeQuad(const TargetSurface& ts, int face_index, double t0, double t1,
   q.b = b;
   q.z0 = ts.row_z[r0] - 0.5 * ts.row_h[r0];
   q.z1 = ts.row_z[r1 - 1] + 0.5 * ts.row_h[r1 - 1];
-  q.state = state;
+  q.state = key.state;
+  q.band = key.band;
   return q;
 }
 
 // A vertical run of rows [r0, r1) of one state, open over [t0, t1] of its face.
 struct RowRun {
   int r0 = 0, r1 = 0;
-  QuadState state = QuadState::kUnseen;
+  RunKey state;
   double t0 = 0.0, t1 = 0.0;
 };
 
@@ -111,7 +119,25 @@ std::vector<WallQuad> CellQuads(const CoverageMap& map, const WallQuadOptions& o
       const QuadState s = options.targets_only      ? QuadState::kTarget
                           : Seen(map, k * rows + r) ? QuadState::kSeen
                                                     : QuadState::kUnseen;
-      if (runs.empty() || runs.back().state != s) runs.push_back({r, r, s});
+      if (runs.empty() || !(runs.back().state == RunKey{s, -1})) runs.push_back({r, r, {s, -1}});
+      runs.back().r1 = r + 1;
+    }
+    return runs;
+  });
+}
+
+std::vector<WallQuad> GsdQuads(const CoverageMap& map, double reference_mm,
+                               const WallQuadOptions& options) {
+  const TargetSurface& ts = map.surface;
+  const int rows = ts.rows();
+  if (rows == 0 || map.gsd_mm.size() != ts.cell_count()) return {};
+  return Merge(ts, options.offset_m, [&](size_t k) {
+    std::vector<RowRun> runs;
+    for (int r = 0; r < rows; ++r) {
+      const GsdBand b = BandOfGsd(map.gsd_mm[k * rows + r], reference_mm);
+      const RunKey key{b == GsdBand::kUnseen ? QuadState::kUnseen : QuadState::kSeen,
+                       static_cast<int>(b)};
+      if (runs.empty() || !(runs.back().state == key)) runs.push_back({r, r, key});
       runs.back().r1 = r + 1;
     }
     return runs;
@@ -127,7 +153,7 @@ std::vector<WallQuad> ColumnQuads(const CoverageMap& map, const WallQuadOptions&
     for (int r = 0; r < rows; ++r) n += Seen(map, k * rows + r) ? 1 : 0;
     const QuadState s =
         options.targets_only ? QuadState::kTarget : StateOfShare(static_cast<double>(n) / rows);
-    return std::vector<RowRun>{{0, rows, s}};
+    return std::vector<RowRun>{{0, rows, {s, -1}}};
   });
 }
 

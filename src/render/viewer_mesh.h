@@ -25,6 +25,7 @@ struct WallQuad {
   double z0 = 0.0;        ///< m
   double z1 = 0.0;        ///< m
   QuadState state = QuadState::kUnseen;
+  int band = -1;  ///< the GsdBand of GsdQuads' rectangles; -1 for the others
 };
 
 struct WallQuadOptions {
@@ -40,6 +41,11 @@ std::vector<WallQuad> CellQuads(const CoverageMap& map, const WallQuadOptions& o
 /// Column by column: the whole height of each column in the state of the share of its cells
 /// seen (as the top-view figure colours it), touching columns of one face in one state merged.
 std::vector<WallQuad> ColumnQuads(const CoverageMap& map, const WallQuadOptions& options = {});
+
+/// Cell by cell as CellQuads, in runs of equal GSD band (eval/view_quality.h) against
+/// reference_mm instead of seen state; `state` is kSeen, or kUnseen for the unseen band.
+std::vector<WallQuad> GsdQuads(const CoverageMap& map, double reference_mm,
+                               const WallQuadOptions& options = {});
 
 /// The state of a column whose cells are seen in the share f in [0, 1] (as SeenColour).
 QuadState StateOfShare(double f);

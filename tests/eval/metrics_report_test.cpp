@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "common/error.h"
 #include "testing/errors.h"
 #include "testing/scenes.h"
@@ -44,6 +46,28 @@ TEST(MetricsReport, PlanTakesItsSettingsThenTheOverrides) {
   const PlanOrRunMetrics n = EvaluatePlanOrRun(room, plan, EvalOptions{}, "p.json", narrow);
   EXPECT_EQ(std::get<PlanMetrics>(n).coverage, narrow_by_hand.coverage);
   EXPECT_LT(narrow_by_hand.coverage, by_hand.coverage);  // the override changes the figure
+}
+
+TEST(MetricsReport, JsonHoldsTheGsdHistogram) {
+  GsdHistogram h;
+  h.bins = {{0.0, 0.25, 0, 0.0}, {0.25, 0.5, 3, 0.6}};
+  h.unseen_cells = 2;
+  h.unseen_share = 0.4;
+  const auto j = GsdHistogramToJson(h);
+  EXPECT_EQ(j.dump(),
+            R"({"bin_mm":0.25,"bins":[{"from_mm":0.0,"to_mm":0.25,"cells":0,"share":0.0},)"
+            R"({"from_mm":0.25,"to_mm":0.5,"cells":3,"share":0.6}],"unseen_cells":2,)"
+            R"("unseen_share":0.4})");
+  h.bins.back().to_mm = std::numeric_limits<double>::infinity();  // the open last bin
+  EXPECT_TRUE(GsdHistogramToJson(h)["bins"][1]["to_mm"].is_null());
+  // A plan's metrics: the histogram's shares and the unseen share add up to 1.
+  const Scene room = test::RectRoom(4, 4, 2.0);
+  const auto m = PlanMetricsToJson(EvaluatePlan(room, TwoViewpointPlan(), EvalOptions{}));
+  const auto& hist = m["gsd"]["histogram"];
+  double total = hist["unseen_share"].get<double>();
+  for (const auto& b : hist["bins"]) total += b["share"].get<double>();
+  EXPECT_NEAR(total, 1.0, 1e-9);
+  EXPECT_GT(hist["bins"].size(), 0u);
 }
 
 TEST(MetricsReport, RunIsEvaluatedAsARun) {

@@ -80,6 +80,31 @@ TEST(RenderHtml, DataOfASmallSceneHasItsCounts) {
   EXPECT_EQ(d["camera"]["hfov_deg"], 87.0);
 }
 
+TEST(RenderHtml, GsdLayerIsHiddenUnlessTheEvaluationSetsALimit) {
+  const Scene s = Room();
+  const PlanOrRun input = TwoViewpoints();
+  const auto d = ViewerData(s, &input, Coarse());
+  ASSERT_TRUE(d.contains("gsd"));
+  EXPECT_EQ(d["gsd"]["shown"], false);
+  EXPECT_EQ(d["gsd"]["reference_mm"], 2.0);
+  EXPECT_EQ(d["gsd"]["colours"].size(), 6u);
+  EXPECT_EQ(d["gsd"]["labels"][1], "1 to 2 mm/px");
+  EXPECT_EQ(d["gsd_quads"].size(), 7 * d["counts"]["gsd_quads"].get<size_t>());
+  EvalOptions at = Coarse();
+  at.gsd_max_mm = 3.0;
+  const auto shown = ViewerData(s, &input, at);
+  EXPECT_EQ(shown["gsd"]["shown"], true);
+  EXPECT_EQ(shown["gsd"]["reference_mm"], 3.0);
+  EXPECT_EQ(shown["metrics"][0].get<std::string>().find("at GSD <= 3 mm/px") == std::string::npos,
+            false);
+  // The top view colours by band and lists the bands in its legend.
+  const std::string svg = RenderFigureSvg(s, &input, at, "t");
+  EXPECT_NE(svg.find("GSD &lt;= 1.5 mm/px"), std::string::npos);
+  EXPECT_NE(svg.find(figure_colours::kGsdBands[5]), std::string::npos);
+  EXPECT_EQ(RenderFigureSvg(s, &input, Coarse(), "t").find("mm/px"), std::string::npos);
+  EXPECT_FALSE(ViewerData(s, nullptr, Coarse()).contains("gsd"));
+}
+
 TEST(RenderHtml, SceneAloneDrawsTargetsAndNoPath) {
   const auto d = ViewerData(Room(), nullptr, Coarse());
   EXPECT_EQ(d["input"], "scene");

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 
+#include "render/figure_layout.h"
 #include "testing/scenes.h"
 
 namespace asip {
@@ -105,6 +107,35 @@ TEST(ViewerMesh, RunsMergeAcrossTouchingColumnsOnly) {
     }
   }
   EXPECT_EQ(over_half, 1);
+}
+
+TEST(ViewerMesh, GsdRectanglesRunByBand) {
+  CoverageMap m = SmallRoom();
+  const int rows = m.surface.rows();
+  m.gsd_mm.assign(m.surface.cell_count(), std::numeric_limits<float>::infinity());
+  // Face 0: both cells of its first two columns at 1 mm/px, the lower of the third at 4.
+  for (int k : {0, 1}) m.gsd_mm[k * rows] = m.gsd_mm[k * rows + 1] = 1.0f;
+  m.gsd_mm[2 * rows] = 4.0f;
+  const auto quads = GsdQuads(m, 1.5, {0.02, false});
+  // Face 0: 1 m x 1 m within, 0.5 x 0.5 coarse, 0.5 x 0.5 unseen above it, 0.5 x 1 unseen
+  // beside; one unseen rectangle per other face.
+  ASSERT_EQ(quads.size(), 7u);
+  std::map<int, double> area_of_band;
+  for (const WallQuad& q : quads) {
+    area_of_band[q.band] += Area(q);
+    EXPECT_EQ(q.state,
+              q.band == static_cast<int>(GsdBand::kUnseen) ? QuadState::kUnseen : QuadState::kSeen);
+  }
+  EXPECT_NEAR(area_of_band[static_cast<int>(GsdBand::kWithin)], 1.0, 1e-9);
+  EXPECT_NEAR(area_of_band[static_cast<int>(GsdBand::kTooCoarse)], 0.25, 1e-9);
+  EXPECT_NEAR(area_of_band[static_cast<int>(GsdBand::kUnseen)], m.surface.TotalArea() - 1.25, 1e-9);
+  // The top view's column band: the 90th percentile of two cells is the larger one.
+  EXPECT_EQ(ColumnGsdBand(m.gsd_mm, 0, rows, 1.5), GsdBand::kWithin);
+  EXPECT_EQ(ColumnGsdBand(m.gsd_mm, 2, rows, 1.5), GsdBand::kUnseen);
+  m.gsd_mm[2 * rows + 1] = 0.5f;
+  EXPECT_EQ(ColumnGsdBand(m.gsd_mm, 2, rows, 1.5), GsdBand::kTooCoarse);
+  EXPECT_EQ(GsdBandLabels(1.5)[0], "GSD <= 0.75 mm/px");
+  EXPECT_EQ(GsdBandLabels(1.5)[4], "over 3 mm/px");
 }
 
 TEST(ViewerMesh, RectanglesFaceTheirNormalAndStandOffIt) {

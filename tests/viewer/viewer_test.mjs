@@ -79,6 +79,11 @@ if (args.asip) {
     asip('render', scene, ...(input ? [input] : []), '--out', page);
     cases.push({ name, page, expect, legend: input ? 'coverage' : 'target' });
   }
+  // The GSD layer shown at start: a reference of 20 mm/px puts the plan's views (about 4 mm/px)
+  // in the finest band, drawn green.
+  const gsdPage = path.join(work, 'plan-gsd.html');
+  asip('render', scene, plan, '--gsd-mm', '20', '--out', gsdPage);
+  cases.push({ name: 'plan-gsd', page: gsdPage, expect: 'green', legend: 'GSD of the best view' });
 } else {
   for (const page of args.pages) {
     cases.push({ name: path.basename(page, '.html'), page: path.resolve(page), expect: null });
