@@ -8,7 +8,9 @@
 #include "cli_parse.h"
 #include "commands.h"
 #include "config/plan_options_json.h"
+#include "flag_checks.h"
 #include "formats/json_util.h"
+#include "global/gsd_target.h"
 #include "harness/bench_report.h"
 #include "harness/bench_tsp.h"
 #include "progress.h"
@@ -33,7 +35,8 @@ void AddBenchGlobal(CLI::App& bench) {
   struct Args {
     std::string configs, methods, json, config;
     GlobalBenchOptions o;
-    bool quiet = false;
+    bool quiet = false, plan_gsd = false;
+    double overlap = -1.0;  // < 0: not given
   };
   auto a = std::make_shared<Args>();
   a->configs = FormatConfigList(a->o.configs);
@@ -49,6 +52,13 @@ void AddBenchGlobal(CLI::App& bench) {
                   "GSD limit of the view-quality columns, mm/px (0: any GSD)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_flag(
+      "--plan-gsd", a->plan_gsd,
+      "Plan every method to the --gsd-mm GSD (as asip plan --gsd-mm), not only score at it");
+  cmd->add_option(
+         "--overlap", a->overlap,
+         "With --plan-gsd: footprint overlap along the wall and between rows (default 0.2)")
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
@@ -62,6 +72,13 @@ void AddBenchGlobal(CLI::App& bench) {
       }
     }
     o.plan = LoadPlanOptions(a->config);
+    if (a->overlap >= 0 && !a->plan_gsd) throw InputError("--overlap: needs --plan-gsd");
+    if (a->plan_gsd) {
+      if (o.gsd_mm <= 0) throw InputError("--plan-gsd: needs --gsd-mm above 0");
+      o.plan.common.gsd.gsd_mm = o.gsd_mm;
+      if (a->overlap >= 0) o.plan.common.gsd.overlap = a->overlap;
+      CheckFlag("--gsd-mm", [&] { GsdGeometryOf(o.plan.common.camera, o.plan.common.gsd); });
+    }
     const size_t methods = o.methods.empty() ? PlannerMethods().size() : o.methods.size();
     ProgressBar bar("bench global", o.configs.size() * methods * o.instances, a->quiet);
     const GlobalBenchReport report =

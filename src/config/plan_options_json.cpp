@@ -68,6 +68,8 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
     static const Json kKnown = [] {
       Json k = PlanOptionsToJson(GlobalPlanOptions{});
       k["timing"] = "omitted";
+      k["camera"]["intrinsics"] = {{"fx", 0}, {"fy", 0}, {"cx", 0}, {"cy", 0}};
+      k["gsd"] = {{"target_mm", 0}, {"overlap", 0}};
       return k;
     }();
     io_internal::RejectUnknownKeys(j, "", kKnown);
@@ -83,6 +85,9 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
       }
     }
     Read(j, "", "cell_size_m", 0.01, 1.0, &o.common.cell_size_m);
+    const Json& gsd = Section(j, "", "gsd");
+    Read(gsd, "gsd", "target_mm", 0.0, 1000.0, &o.common.gsd.gsd_mm);
+    Read(gsd, "gsd", "overlap", 0.0, 0.9, &o.common.gsd.overlap);
     const Json& uav = Section(j, "", "uav");
     Read(uav, "uav", "radius_m", 0.01, 5.0, &o.common.uav.radius_m);
     Read(uav, "uav", "margin_m", 0.0, 5.0, &o.common.travel.margin_m);

@@ -10,6 +10,12 @@ namespace {
 
 // Distances from the surface at which gap viewpoints are tried, m.
 constexpr double kGapStandoffs_m[] = {0.8, 1.3, 1.9};
+// With a GSD target: the same, as shares of its reach L (the disc of cells at the target GSD
+// is widest at L / 2; global/gsd_target.h).
+constexpr double kGapStandoffsOfReach[] = {0.5, 0.4, 0.65};
+// With a GSD target: the sideways offset of the gap viewpoints aimed at a column from either
+// side, as a share of the reach.
+constexpr double kGapSideOfReach = 0.45;
 
 // Yaw offsets from facing the surface square-on at which gap viewpoints are tried, rad.
 constexpr double kGapYawOffsets_rad[] = {0.0, -0.4, 0.4};
@@ -31,6 +37,12 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
   const double clearance = ctx.options().uav.radius_m + o.viewpoints.margin_m;
   const double z_lo = std::min(o.viewpoints.min_z_m, 0.5 * ts.wall_height);
   const double z_hi = std::max(z_lo, ts.wall_height - o.viewpoints.ceiling_margin_m);
+  const bool gsd = o.viewpoints.gsd_reach_m > 0;
+  std::vector<double> standoffs(std::begin(kGapStandoffs_m), std::end(kGapStandoffs_m));
+  if (gsd) {
+    standoffs.clear();
+    for (double f : kGapStandoffsOfReach) standoffs.push_back(f * o.viewpoints.gsd_reach_m);
+  }
   std::vector<Candidate> pool;
   int with_gap = 0;
   for (size_t c = 0; c < ts.columns.size(); ++c) {
@@ -40,17 +52,37 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
       if ((*count)[c * rows + r] == 0) row = r;
     }
     if (row < 0 || (with_gap++ % 2) != 0) continue;
-    const Vec2 n = ts.faces[ts.columns[c].face].normal;
-    for (double d : kGapStandoffs_m) {
-      const Vec2 xy = ts.columns[c].xy + d * n;
-      if (!ctx.Usable(xy, clearance)) continue;
+    const CellColumn& col = ts.columns[c];
+    const Vec2 n = ts.faces[col.face].normal;
+    const Face& face = ts.faces[col.face];
+    const Vec2 along = (face.b - face.a).normalized();
+    for (double d : standoffs) {
+      // Square on with the yaw offsets; with a GSD target also from either side along the
+      // face, aimed at the column (cells near an inside corner have no room square on).
+      std::vector<std::pair<Vec2, double>> spots;  // position, yaw
       for (double dyaw : kGapYawOffsets_rad) {
+        spots.emplace_back(col.xy + d * n, WrapAngle(std::atan2(-n.y(), -n.x()) + dyaw));
+      }
+      if (gsd) {
+        for (double side : {-1.0, 1.0}) {
+          const Vec2 xy =
+              col.xy + d * n + side * kGapSideOfReach * o.viewpoints.gsd_reach_m * along;
+          const Vec2 to = col.xy - xy;
+          spots.emplace_back(xy, std::atan2(to.y(), to.x()));
+        }
+      }
+      for (const auto& [xy, yaw] : spots) {
+        if (!ctx.Usable(xy, clearance)) continue;
         for (double z : {ts.row_z[row], 0.5 * (z_lo + z_hi)}) {
           Candidate cand;
           cand.vp.segment = seg_of_col[c];
           cand.vp.p = Vec3(xy.x(), xy.y(), std::clamp(z, z_lo, z_hi));
-          cand.vp.yaw = WrapAngle(std::atan2(-n.y(), -n.x()) + dyaw);
-          ctx.visibility().SeenCells({cand.vp.p, cand.vp.yaw}, &cand.seen);
+          cand.vp.yaw = yaw;
+          // With a GSD target, a camera held at an edge height pitches to the cell it aims at.
+          if (gsd) {
+            cand.vp.pitch = std::atan2(ts.row_z[row] - cand.vp.p.z(), (col.xy - xy).norm());
+          }
+          ctx.visibility().SeenCells({cand.vp.p, cand.vp.yaw, cand.vp.pitch}, &cand.seen);
           pool.push_back(std::move(cand));
         }
       }
@@ -137,7 +169,8 @@ std::vector<Candidate> PatternViewpoints(const PlanningContext& ctx,
     c.vp.segment = sv.segment;
     c.vp.p = sv.p;
     c.vp.yaw = sv.yaw;
-    ctx.visibility().SeenCells({sv.p, sv.yaw}, &c.seen);
+    c.vp.pitch = sv.pitch;
+    ctx.visibility().SeenCells({sv.p, sv.yaw, sv.pitch}, &c.seen);
     vps.push_back(std::move(c));
   }
   return vps;
@@ -169,7 +202,7 @@ double DroppedCoverageLoss(const PlanningContext& ctx, const std::vector<Segment
   std::vector<uint32_t> cells;
   for (const SegmentViewpoint& sv : dropped) {
     cells.clear();
-    ctx.visibility().SeenCells({sv.p, sv.yaw}, &cells);
+    ctx.visibility().SeenCells({sv.p, sv.yaw, sv.pitch}, &cells);
     for (uint32_t cell : cells) {
       if (count[cell] == 0 && !extra[cell]) {
         extra[cell] = 1;

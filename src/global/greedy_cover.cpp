@@ -54,6 +54,20 @@ std::vector<int> SampleColumns(const TargetSurface& ts, double step) {
   return out;
 }
 
+namespace {
+
+// Every (yaw offset, pitch) pair, yaw offsets outermost.
+std::vector<std::pair<double, double>> YawPitchPairs(const std::vector<double>& yaw_offsets_deg,
+                                                     const std::vector<double>& pitches) {
+  std::vector<std::pair<double, double>> out;
+  for (double off : yaw_offsets_deg) {
+    for (double pitch : pitches) out.emplace_back(off, pitch);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
                                               const SurfaceCandidateOptions& o, bool cut_off) {
   const TargetSurface& ts = ctx.surface();
@@ -72,12 +86,20 @@ std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
       if (!grid.IsFree(xy)) continue;
       const bool other_region = region >= 0 && grid.ComponentOf(xy) != region;
       if (other_region != cut_off) continue;
-      for (double z : o.heights_m) {
-        for (double off_deg : o.yaw_offsets_deg) {
+      for (size_t zi = 0; zi < o.heights_m.size(); ++zi) {
+        const double z = o.heights_m[zi];
+        // Level, and with a GSD target pitched at the edge heights (the first and last).
+        std::vector<double> pitches = {0.0};
+        if (zi + 1 == o.heights_m.size() && o.gsd_pitch_up_rad != 0) {
+          pitches.push_back(o.gsd_pitch_up_rad);
+        }
+        if (zi == 0 && o.gsd_pitch_down_rad != 0) pitches.push_back(o.gsd_pitch_down_rad);
+        for (const auto& [off_deg, pitch] : YawPitchPairs(o.yaw_offsets_deg, pitches)) {
           CoverCandidate cand;
           cand.p = Vec3(xy.x(), xy.y(), z);
           cand.yaw = WrapAngle(std::atan2(-n.y(), -n.x()) + DegToRad(off_deg));
-          ctx.visibility().SeenCells({cand.p, cand.yaw}, &cand.seen);
+          cand.pitch = pitch;
+          ctx.visibility().SeenCells({cand.p, cand.yaw, cand.pitch}, &cand.seen);
           if (o.mean_direction_yaw && !cand.seen.empty()) {
             Vec2 sum = Vec2::Zero();
             for (uint32_t cell : cand.seen) {
@@ -87,7 +109,7 @@ std::vector<CoverCandidate> SurfaceCandidates(const PlanningContext& ctx,
             if (sum.norm() > 1e-9) {
               cand.yaw = std::atan2(sum.y(), sum.x());
               cand.seen.clear();
-              ctx.visibility().SeenCells({cand.p, cand.yaw}, &cand.seen);
+              ctx.visibility().SeenCells({cand.p, cand.yaw, cand.pitch}, &cand.seen);
             }
           }
           if (!cand.seen.empty()) out.push_back(std::move(cand));
@@ -191,6 +213,7 @@ BaselineViewpoints SplitReachable(const PlanningContext& ctx, const Subspaces& s
     }
     out.p.push_back(c.p);
     out.yaw.push_back(c.yaw);
+    out.pitch.push_back(c.pitch);
     out.subspace.push_back(k);
   }
   while (true) {  // a second round, if any, recomputes the matrix without the unreachable
@@ -200,6 +223,7 @@ BaselineViewpoints SplitReachable(const PlanningContext& ctx, const Subspaces& s
       if (std::isfinite(out.travel[v + 1])) {
         kept.p.push_back(out.p[v]);
         kept.yaw.push_back(out.yaw[v]);
+        kept.pitch.push_back(out.pitch[v]);
         kept.subspace.push_back(out.subspace[v]);
       } else {
         draft->unreachable.push_back(
@@ -220,6 +244,7 @@ void AppendTour(const SubspaceTour& tour, const BaselineViewpoints& vps, PlanDra
       vp.cluster = static_cast<int>(rank);
       vp.p = vps.p[v];
       vp.yaw = vps.yaw[v];
+      vp.pitch = vps.pitch[v];
       draft->viewpoints.push_back(vp);
     }
   }

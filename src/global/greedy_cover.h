@@ -20,6 +20,11 @@ struct SurfaceCandidateOptions {
   double margin_m = 0.1;  ///< clearance a candidate keeps beyond the UAV radius, m
   std::vector<double> yaw_offsets_deg = {0.0};  ///< yaws tried around facing the normal, deg
   bool mean_direction_yaw = true;  ///< turn to the mean direction of the cells first seen
+  /// Set by GsdPlanning (global/gsd_target.h), not read from a config: candidates at the
+  /// highest height are also tried pitched up by this, at the lowest pitched down by
+  /// gsd_pitch_down_rad (negative); 0: level only [rad].
+  double gsd_pitch_up_rad = 0.0;
+  double gsd_pitch_down_rad = 0.0;
 };
 
 nlohmann::ordered_json SurfaceCandidateOptionsToJson(const SurfaceCandidateOptions& o);
@@ -28,6 +33,7 @@ nlohmann::ordered_json SurfaceCandidateOptionsToJson(const SurfaceCandidateOptio
 struct CoverCandidate {
   Vec3 p = Vec3::Zero();  ///< m
   double yaw = 0.0;       ///< rad
+  double pitch = 0.0;     ///< rad, up positive
   std::vector<uint32_t> seen;
 };
 
@@ -83,6 +89,7 @@ std::vector<double> CellAreas(const TargetSurface& surface);
 struct BaselineViewpoints {
   std::vector<Vec3> p;         ///< m
   std::vector<double> yaw;     ///< rad
+  std::vector<double> pitch;   ///< rad
   std::vector<int> subspace;   ///< per viewpoint
   std::vector<double> travel;  ///< (1 + V + K)^2 travel lengths, m
 };

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "global/gsd_target.h"
+
 namespace asip {
 
 std::vector<std::string> PlannerMethods() {
@@ -29,35 +31,35 @@ void RequirePlannerMethod(const std::string& method) {
   throw std::invalid_argument(fmt::format("unknown method '{}' (one of: {})", method, names));
 }
 
-Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options) {
+Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& given) {
   const double t0 = SteadySeconds();
+  RequirePlannerMethod(method);
   // The reference map only: a copy without the hidden obstacles.
   Scene reference = scene;
   reference.obstacles.clear();
+  const GlobalPlanOptions options = GsdPlanning(given, reference.wall_height);
+  const PlanningContext ctx(reference, options.common);
+  Plan plan;
   if (method == "asip" || method == "flat") {
-    const PlanningContext ctx(reference, options.common);
     AsipOptions o = options.asip;
     o.clustering = method == "asip";
-    return PlanAsip(ctx, o, t0);
-  }
-  if (method == "asip-paper") {
-    const PlanningContext ctx(reference, options.common);
-    Plan plan = PlanAsip(ctx, PaperAlgorithmOne(options.asip), t0);
+    plan = PlanAsip(ctx, o, t0);
+  } else if (method == "asip-paper") {
+    plan = PlanAsip(ctx, PaperAlgorithmOne(options.asip), t0);
     plan.method = method;
     plan.settings[method] = plan.settings["asip"];
     plan.settings.erase("asip");
-    return plan;
+  } else if (method == "fc-style") {
+    plan = PlanFcStyle(ctx, options.fc, t0);
+  } else {
+    plan = PlanHcppStyle(ctx, options.hcpp, t0);
   }
-  if (method == "fc-style") {
-    const PlanningContext ctx(reference, options.common);
-    return PlanFcStyle(ctx, options.fc, t0);
+  if (options.common.gsd.gsd_mm > 0) {
+    plan.metrics["gsd"] =
+        GsdReport(ctx, options, GsdGeometryOf(options.common.camera, options.common.gsd), plan);
+    plan.metrics["plan_time_s"] = SteadySeconds() - t0;
   }
-  if (method == "hcpp-style") {
-    const PlanningContext ctx(reference, options.common);
-    return PlanHcppStyle(ctx, options.hcpp, t0);
-  }
-  RequirePlannerMethod(method);
-  return {};  // not reached: RequirePlannerMethod throws for every other name
+  return plan;
 }
 
 }  // namespace asip

@@ -32,7 +32,9 @@ void RequirePlannerMethod(const std::string& method);
 AsipOptions PaperAlgorithmOne(const AsipOptions& options);
 
 /// Plans a scene with the named method. The scene's obstacles are ignored by design (the
-/// reference map only). Throws std::invalid_argument for an unknown method.
+/// reference map only). With options.common.gsd on, the method plans to that GSD
+/// (GsdPlanning) and the plan's metrics hold its record (metrics.gsd, GsdReport). Throws
+/// std::invalid_argument for an unknown method or an unreachable GSD.
 Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& options);
 
 }  // namespace asip

@@ -18,7 +18,8 @@ PlanningContext::PlanningContext(const Scene& scene, const CommonPlanOptions& op
       occlusion_(BuildOcclusion(scene, WorldKind::kReference)),
       travel_(scene, options.uav.radius_m, options.travel),
       start_(StartOf(scene)) {
-  visibility_ = std::make_unique<VisibilityEvaluator>(surface_, occlusion_, options.camera);
+  visibility_ = std::make_unique<VisibilityEvaluator>(surface_, occlusion_, options.camera,
+                                                      options.gsd.gsd_mm);
   start_region_ = travel_.grid().ComponentOf(Xy(start_));
 }
 
@@ -56,10 +57,13 @@ double SteadySeconds() {
 }
 
 nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o) {
-  return {{"camera", CameraToJson(o.camera)},
-          {"cell_size_m", o.cell_size_m},
-          {"uav", {{"radius_m", o.uav.radius_m}, {"margin_m", o.travel.margin_m}}},
-          {"travel", {{"grid_m", o.travel.grid_m}, {"merge_nodes_m", o.travel.merge_nodes_m}}}};
+  nlohmann::ordered_json j = {
+      {"camera", CameraToJson(o.camera)},
+      {"cell_size_m", o.cell_size_m},
+      {"uav", {{"radius_m", o.uav.radius_m}, {"margin_m", o.travel.margin_m}}},
+      {"travel", {{"grid_m", o.travel.grid_m}, {"merge_nodes_m", o.travel.merge_nodes_m}}}};
+  if (o.gsd.gsd_mm > 0) j["gsd"] = {{"target_mm", o.gsd.gsd_mm}, {"overlap", o.gsd.overlap}};
+  return j;
 }
 
 Plan AssemblePlan(const PlanningContext& ctx, PlanDraft draft, double t0_s) {

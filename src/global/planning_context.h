@@ -16,12 +16,21 @@
 
 namespace asip {
 
+/// A ground sampling distance to plan to (global/gsd_target.h).
+struct GsdTarget {
+  double gsd_mm = 0.0;   ///< GSD every target cell should be seen at, mm/px; 0: off
+  double overlap = 0.2;  ///< share of a footprint overlapping its neighbours' (along, rows), 0..0.9
+};
+
 /// Settings common to all methods (SPEC section 6 defaults).
 struct CommonPlanOptions {
   CameraModel camera;        ///< inspection camera
   double cell_size_m = 0.1;  ///< side of the target cells used for coverage, m
   UavLimits uav;             ///< the UAV: its radius keeps travel and viewpoints clear of walls
   TravelOptions travel;      ///< clearance and raster of travel paths
+  /// With gsd.gsd_mm > 0 the methods plan to that GSD (GsdPlanning) and a cell counts as seen
+  /// only at that GSD or finer, in planning and in the plan's coverage.
+  GsdTarget gsd;
 };
 
 class PlanningContext {
@@ -86,6 +95,7 @@ Plan AssemblePlan(const PlanningContext& context, PlanDraft draft, double t0_s);
 /// Seconds on a steady clock, for plan_time_s.
 double SteadySeconds();
 
+/// camera, cell_size_m, uav, travel, and gsd {target_mm, overlap} when the target is on.
 nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o);
 
 }  // namespace asip

@@ -313,13 +313,45 @@ std::vector<Vec3> TravelGraph::Path(const Vec3& a, const Vec3& b) const {
 
 std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) const {
   const int n = static_cast<int>(pts.size());
-  const int m = num_nodes();
+  // Points sharing a horizontal position (rows of viewpoints stacked in z) share their
+  // horizontal travel: it is computed once per ordered pair of distinct positions, from the
+  // position of the point of lower index (as for the points one by one).
+  std::vector<int> uid(n);
+  std::vector<Vec2> uxy;
+  std::map<std::pair<double, double>, int> index;
+  for (int i = 0; i < n; ++i) {
+    const auto [it, added] =
+        index.emplace(std::pair{pts[i].x(), pts[i].y()}, static_cast<int>(uxy.size()));
+    if (added) uxy.push_back(Xy(pts[i]));
+    uid[i] = it->second;
+  }
+  const int u = static_cast<int>(uxy.size());
+  std::vector<char> need(static_cast<size_t>(u) * u, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) need[static_cast<size_t>(uid[i]) * u + uid[j]] = 1;
+  }
+  const std::vector<double> h = HorizontalMatrix(uxy, need);
   std::vector<double> out(static_cast<size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double hij = h[static_cast<size_t>(uid[i]) * u + uid[j]];
+      const double d = hij == kInf ? kInf : std::hypot(hij, pts[j].z() - pts[i].z());
+      out[static_cast<size_t>(i) * n + j] = out[static_cast<size_t>(j) * n + i] = d;
+    }
+  }
+  return out;
+}
+
+std::vector<double> TravelGraph::HorizontalMatrix(const std::vector<Vec2>& pts,
+                                                  const std::vector<char>& need) const {
+  const int n = static_cast<int>(pts.size());
+  const int m = num_nodes();
+  std::vector<double> out(static_cast<size_t>(n) * n, kInf);
   std::vector<std::vector<int>> vis(n);
   std::vector<char> free(n);
   for (int i = 0; i < n; ++i) {
-    free[i] = grid_.IsFree(Xy(pts[i]));
-    if (free[i]) vis[i] = VisibleNodes(Xy(pts[i]));
+    free[i] = grid_.IsFree(pts[i]);
+    if (free[i]) vis[i] = VisibleNodes(pts[i]);
   }
   std::vector<double> di(m, kInf);
   std::vector<int> touched;
@@ -331,18 +363,19 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     auto it = fields.find(src);
     if (it == fields.end()) {
       if (static_cast<int>(fields.size()) >= options_.max_grid_fields) {
-        return 1.5 * (Xy(pts[i]) - Xy(pts[j])).norm();
+        return 1.5 * (pts[i] - pts[j]).norm();
       }
-      it = fields.emplace(src, GridField(Xy(pts[src]))).first;
+      it = fields.emplace(src, GridField(pts[src])).first;
     }
-    return FieldDistance(it->second, Xy(pts[dst]));
+    return FieldDistance(it->second, pts[dst]);
   };
   for (int i = 0; i < n; ++i) {
-    const Vec2 a = Xy(pts[i]);
+    const Vec2 a = pts[i];
     bool have_di = false;
-    for (int j = i + 1; j < n; ++j) {
+    for (int j = 0; j < n; ++j) {
+      if (!need[static_cast<size_t>(i) * n + j]) continue;
       double h = kInf;
-      const Vec2 b = Xy(pts[j]);
+      const Vec2 b = pts[j];
       const double straight = (b - a).norm();
       if (free[i] && free[j]) {
         if (straight > pair_radius_) {
@@ -363,8 +396,7 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
           }
         }
       }
-      const double d = h == kInf ? kInf : std::hypot(h, pts[j].z() - pts[i].z());
-      out[static_cast<size_t>(i) * n + j] = out[static_cast<size_t>(j) * n + i] = d;
+      out[static_cast<size_t>(i) * n + j] = h;
     }
   }
   return out;

@@ -70,6 +70,10 @@ class TravelGraph {
     double dist;  ///< shortest corner-graph length, m
     int pred;     ///< previous corner on the route (the source for a direct link)
   };
+  /// Horizontal travel lengths among pts for the ordered pairs (i, j) with need[i * n + j],
+  /// from i's side; the others +inf (row-major n * n).
+  std::vector<double> HorizontalMatrix(const std::vector<Vec2>& pts,
+                                       const std::vector<char>& need) const;
   /// Corners linked to point a (visible, within the link radius).
   std::vector<int> VisibleNodes(const Vec2& a) const;
   /// Distances from a to the corners reachable through its visible ones; first_hop (when

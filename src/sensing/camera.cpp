@@ -35,6 +35,64 @@ void ReadJsonInt(const nlohmann::json& j, const char* key, int lo, int hi, int* 
 
 }  // namespace sensing_internal
 
+namespace {
+
+// The full field of view [deg] that `size_px` pixels span at focal length f_px.
+double FovOf(double size_px, double f_px) {
+  return RadToDeg(2.0 * std::atan(size_px / (2.0 * f_px)));
+}
+
+// Reads j["intrinsics"] into c and sets the fields of view from it; `hfov_given` and
+// `vfov_given` say whether j sets those too (they must then agree).
+void ReadIntrinsics(const nlohmann::json& j, bool hfov_given, bool vfov_given, CameraModel* c) {
+  const nlohmann::json& in = j.at("intrinsics");
+  if (!in.is_object()) throw std::runtime_error("intrinsics: not an object");
+  for (const auto& [key, value] : in.items()) {
+    if (key != "fx" && key != "fy" && key != "cx" && key != "cy") {
+      throw std::runtime_error(
+          fmt::format("intrinsics.{}: unknown key (expected fx, fy, cx, cy)", key));
+    }
+  }
+  CameraIntrinsics k;
+  for (const char* key : {"fx", "fy", "cx", "cy"}) {
+    if (!in.contains(key)) {
+      throw std::runtime_error(fmt::format("intrinsics.{}: missing (give fx, fy, cx, cy)", key));
+    }
+  }
+  try {
+    sensing_internal::ReadJsonNumber(in, "fx", 1e-3, 1e7, &k.fx);
+    sensing_internal::ReadJsonNumber(in, "fy", 1e-3, 1e7, &k.fy);
+    sensing_internal::ReadJsonNumber(in, "cx", 0.0, c->image_width_px, &k.cx);
+    sensing_internal::ReadJsonNumber(in, "cy", 0.0, c->image_height_px, &k.cy);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format("intrinsics.{}", e.what()));
+  }
+  const double hfov = FovOf(c->image_width_px, k.fx), vfov = FovOf(c->image_height_px, k.fy);
+  const auto agree = [](const char* key, double given, double implied, const char* f, double fv,
+                        const char* size, int px) {
+    if (std::abs(given - implied) <= kIntrinsicsFovToleranceDeg) return;
+    throw std::runtime_error(fmt::format(
+        "{}: {:g} disagrees with intrinsics.{} = {:g} px, which gives {:.3f} deg over {} = {} px "
+        "(tolerance {:g} deg)",
+        key, given, f, fv, implied, size, px, kIntrinsicsFovToleranceDeg));
+  };
+  if (hfov_given)
+    agree("hfov_deg", c->hfov_deg, hfov, "fx", k.fx, "image_width_px", c->image_width_px);
+  if (vfov_given)
+    agree("vfov_deg", c->vfov_deg, vfov, "fy", k.fy, "image_height_px", c->image_height_px);
+  for (const auto& [key, fov] : {std::pair{"hfov_deg", hfov}, std::pair{"vfov_deg", vfov}}) {
+    if (fov > 170.0) {
+      throw std::runtime_error(
+          fmt::format("intrinsics: {} = {:.3f} is outside [0.001, 170]", key, fov));
+    }
+  }
+  c->hfov_deg = hfov;
+  c->vfov_deg = vfov;
+  c->intrinsics = k;
+}
+
+}  // namespace
+
 CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   if (!j.is_object()) throw std::runtime_error("not an object");
   CameraModel c = base;
@@ -53,6 +111,16 @@ CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
   }
   sensing_internal::ReadJsonInt(j, "image_width_px", 1, 100000, &c.image_width_px);
   sensing_internal::ReadJsonInt(j, "image_height_px", 1, 100000, &c.image_height_px);
+  const bool hfov_given = j.contains("hfov_deg"), vfov_given = j.contains("vfov_deg");
+  if (j.contains("intrinsics")) {
+    ReadIntrinsics(j, hfov_given, vfov_given, &c);
+  } else if (hfov_given || vfov_given) {
+    c.intrinsics = {};  // a field of view given alone replaces the base's calibration
+  } else if (c.intrinsics.given() &&
+             (j.contains("image_width_px") || j.contains("image_height_px"))) {
+    c.hfov_deg = FovOf(c.image_width_px, c.intrinsics.fx);
+    c.vfov_deg = FovOf(c.image_height_px, c.intrinsics.fy);
+  }
   if (c.range_min_m >= c.range_max_m) {
     throw std::runtime_error(
         fmt::format("range_min_m: {} is not below range_max_m = {}", c.range_min_m, c.range_max_m));
@@ -61,13 +129,20 @@ CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base) {
 }
 
 nlohmann::json CameraToJson(const CameraModel& c) {
-  return {{"hfov_deg", c.hfov_deg},
-          {"vfov_deg", c.vfov_deg},
-          {"range_min_m", c.range_min_m},
-          {"range_max_m", c.range_max_m},
-          {"max_incidence_deg", c.max_incidence_deg},
-          {"image_width_px", c.image_width_px},
-          {"image_height_px", c.image_height_px}};
+  nlohmann::json j = {{"hfov_deg", c.hfov_deg},
+                      {"vfov_deg", c.vfov_deg},
+                      {"range_min_m", c.range_min_m},
+                      {"range_max_m", c.range_max_m},
+                      {"max_incidence_deg", c.max_incidence_deg},
+                      {"image_width_px", c.image_width_px},
+                      {"image_height_px", c.image_height_px}};
+  if (c.intrinsics.given()) {
+    j["intrinsics"] = {{"fx", c.intrinsics.fx},
+                       {"fy", c.intrinsics.fy},
+                       {"cx", c.intrinsics.cx},
+                       {"cy", c.intrinsics.cy}};
+  }
+  return j;
 }
 
 CameraFrustum::CameraFrustum(const CameraModel& c)
@@ -77,15 +152,25 @@ CameraFrustum::CameraFrustum(const CameraModel& c)
       range_min(c.range_min_m),
       range_max(c.range_max_m) {}
 
+PoseTrig::PoseTrig(const CameraPose& pose)
+    : cy(std::cos(pose.yaw)),
+      sy(std::sin(pose.yaw)),
+      cp(std::cos(pose.pitch)),
+      sp(std::sin(pose.pitch)) {}
+
 bool InView(const CameraFrustum& f, const CameraPose& pose, const Vec3& q, const Vec2& n) {
+  return InView(f, pose, PoseTrig(pose), q, n);
+}
+
+bool InView(const CameraFrustum& f, const CameraPose& pose, const PoseTrig& trig, const Vec3& q,
+            const Vec2& n) {
   const Vec3 d = q - pose.p;
   const double dist = d.norm();
   if (dist < f.range_min || dist > f.range_max) return false;
   // Incidence: angle between the ray back to the camera and the face normal.
   const double cos_inc = -(n.x() * d.x() + n.y() * d.y()) / dist;
   if (cos_inc < f.cos_max_incidence) return false;
-  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
-  const double cp = std::cos(pose.pitch), sp = std::sin(pose.pitch);
+  const double cy = trig.cy, sy = trig.sy, cp = trig.cp, sp = trig.sp;
   const double fwd_h = cy * d.x() + sy * d.y();  // horizontal forward component
   const double x = cp * fwd_h + sp * d.z();      // along the optical axis
   if (x <= 0) return false;

@@ -8,6 +8,18 @@
 
 namespace asip {
 
+/// A pinhole calibration in pixels (as ROS CameraInfo's K); all 0: not given.
+struct CameraIntrinsics {
+  double fx = 0.0;  ///< focal length along the image width, px
+  double fy = 0.0;  ///< focal length along the image height, px
+  double cx = 0.0;  ///< principal point, px from the left edge
+  double cy = 0.0;  ///< principal point, px from the top edge
+  bool given() const { return fx > 0.0; }
+};
+
+/// Largest difference between a given field of view and the one the intrinsics imply, deg.
+inline constexpr double kIntrinsicsFovToleranceDeg = 0.1;
+
 struct CameraModel {
   double hfov_deg = 87.0;           ///< horizontal field of view, degrees
   double vfov_deg = 58.0;           ///< vertical field of view, degrees
@@ -16,11 +28,18 @@ struct CameraModel {
   double max_incidence_deg = 75.0;  ///< largest angle between viewing ray and surface normal
   int image_width_px = 1280;        ///< image width, pixels (ground sampling distance, frames)
   int image_height_px = 720;        ///< image height, pixels
+  /// When given, the fields of view follow from them: hfov = 2 atan(width / (2 fx)),
+  /// vfov = 2 atan(height / (2 fy)) (the frustum is symmetric about the optical axis).
+  CameraIntrinsics intrinsics;
 };
 
 /// Reads the fields present in j (others keep their defaults); throws std::runtime_error
 /// naming the field for a wrong type, a non-finite number or a value out of range.
+/// "intrinsics" {"fx", "fy", "cx", "cy"} (px, all four) sets the fields of view; a field of
+/// view given beside them must agree within kIntrinsicsFovToleranceDeg. A field of view given
+/// without intrinsics drops the base's intrinsics.
 CameraModel CameraFromJson(const nlohmann::json& j, const CameraModel& base = {});
+/// The fields of CameraModel; "intrinsics" only when given.
 nlohmann::json CameraToJson(const CameraModel& c);
 
 /// A camera pose: position (m, world frame), yaw (rad, from +x toward +y), pitch (rad, up).
@@ -38,9 +57,18 @@ struct CameraFrustum {
   double range_min = 0.0, range_max = 0.0;
 };
 
+/// The trigonometry of a pose's yaw and pitch, computed once for many InView tests.
+struct PoseTrig {
+  explicit PoseTrig(const CameraPose& pose);
+  double cy = 1.0, sy = 0.0, cp = 1.0, sp = 0.0;
+};
+
 /// Whether the point q on a face with unit horizontal normal n is seen from pose, apart from
 /// occlusion: inside the frustum (pinhole model), within range, and within max incidence.
 bool InView(const CameraFrustum& f, const CameraPose& pose, const Vec3& q, const Vec2& n);
+/// The same with the pose's trigonometry given (PoseTrig(pose)).
+bool InView(const CameraFrustum& f, const CameraPose& pose, const PoseTrig& trig, const Vec3& q,
+            const Vec2& n);
 
 namespace sensing_internal {
 /// Sets *out from j[key] when present; throws std::runtime_error "key: what is wrong" for a

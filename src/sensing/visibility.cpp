@@ -8,8 +8,14 @@
 namespace asip {
 
 VisibilityEvaluator::VisibilityEvaluator(const TargetSurface& surface,
-                                         const OcclusionIndex& occluders, const CameraModel& camera)
+                                         const OcclusionIndex& occluders, const CameraModel& camera,
+                                         double max_gsd_mm)
     : surface_(surface), occluders_(occluders), camera_(camera), frustum_(camera) {
+  if (max_gsd_mm > 0) {
+    max_gsd_mm_ = max_gsd_mm;
+    gsd_k_mm_ = 1000.0 * 2.0 * std::tan(DegToRad(0.5 * camera.hfov_deg)) /
+                static_cast<double>(camera.image_width_px);
+  }
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& c : surface_.columns) {
     lo = lo.cwiseMin(c.xy);
@@ -43,6 +49,7 @@ void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const
   const int rows = surface_.rows();
   const Vec2 fwd(std::cos(pose.yaw), std::sin(pose.yaw));
   const bool level = pose.pitch == 0.0;
+  const PoseTrig trig(pose);
   std::vector<BoxCrossing> crossings;
   for (int by = y0; by <= y1; ++by) {
     for (int bx = x0; bx <= x1; ++bx) {
@@ -61,7 +68,13 @@ void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const
         bool checked_walls = false;
         for (int row = 0; row < rows; ++row) {
           const Vec3 q(column.xy.x(), column.xy.y(), surface_.row_z[row]);
-          if (!InView(frustum_, pose, q, n)) continue;
+          if (!InView(frustum_, pose, trig, q, n)) continue;
+          if (max_gsd_mm_ > 0) {
+            // GSD = 1000 k d / cos = 1000 k d^2 / (-ray . n); InView makes -ray . n > 0.
+            const Vec3 ray = q - pose.p;
+            const double facing = -(ray.x() * n.x() + ray.y() * n.y());
+            if (gsd_k_mm_ * ray.squaredNorm() > max_gsd_mm_ * facing) continue;
+          }
           if (!checked_walls) {
             // The ray ends a hair in front of the face so that the face itself and the
             // edges meeting at its ends do not count as occluders.

@@ -13,9 +13,12 @@ namespace asip {
 
 class VisibilityEvaluator {
  public:
-  /// Keeps references to surface and occluders: both must outlive the evaluator.
+  /// Keeps references to surface and occluders: both must outlive the evaluator. With
+  /// max_gsd_mm > 0 a cell counts as seen only at a ground sampling distance of at most that
+  /// (the evaluator's model, eval/view_quality.h: 1000 k d / cos(incidence) with
+  /// k = 2 tan(hfov / 2) / image_width_px), mm/px.
   VisibilityEvaluator(const TargetSurface& surface, const OcclusionIndex& occluders,
-                      const CameraModel& camera);
+                      const CameraModel& camera, double max_gsd_mm = 0.0);
 
   /// Appends to out the index of every cell seen from pose (ascending within a column).
   void SeenCells(const CameraPose& pose, std::vector<uint32_t>* out) const;
@@ -34,6 +37,8 @@ class VisibilityEvaluator {
   const OcclusionIndex& occluders_;
   CameraModel camera_;
   CameraFrustum frustum_;
+  double gsd_k_mm_ = 0.0;  // 1000 k, mm/px per m of range; 0: no GSD limit
+  double max_gsd_mm_ = 0.0;
   // Column buckets on a square grid for the range query.
   Vec2 origin_ = Vec2::Zero();
   double bucket_m_ = 1.0;

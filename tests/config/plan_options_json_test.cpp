@@ -120,7 +120,13 @@ TEST(PlanOptionsJson, UnknownKeysAreRefusedWithASuggestion) {
   EXPECT_EQ(ErrorOf(R"({"camera": {"hfov": 90}})"),
             "p.json: camera.hfov: unknown key (expected one of: hfov_deg, image_height_px, "
             "image_width_px, max_incidence_deg, "
-            "range_max_m, range_min_m, vfov_deg)");
+            "range_max_m, range_min_m, vfov_deg, intrinsics)");
+  EXPECT_EQ(ErrorOf(R"({"camera": {"hfov_deg": 87, "intrinsics": {"fx": 640, "fy": 360,
+                                                                  "cx": 640, "cy": 360}}})"),
+            "p.json: camera: hfov_deg: 87 disagrees with intrinsics.fx = 640 px, which gives "
+            "90.000 deg over image_width_px = 1280 px (tolerance 0.1 deg)");
+  EXPECT_EQ(ErrorOf(R"({"camera": {"intrinsics": {"fx": 640, "fy": 360, "cx": 640, "c": 1}}})"),
+            "p.json: camera.intrinsics.c: unknown key (did you mean 'cx'?)");
   EXPECT_EQ(ErrorOf(R"({"asip": {"segmentation": {"neighbour_factor": 0.5}}})"),
             "p.json: asip.segmentation.neighbour_factor: 0.5 is outside [1, 10]");
 }
