@@ -29,9 +29,10 @@ std::vector<int> SegmentOfColumn(const std::vector<SurfaceSegment>& segs, size_t
   return out;
 }
 
-// Viewpoints aimed at cells that no viewpoint sees yet, chosen greedily by new area.
-std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<int>& seg_of_col,
-                                const AsipOptions& o, std::vector<uint32_t>* count) {
+// The gap candidates: at every second column that holds a cell no viewpoint sees yet, views
+// aimed at its lowest such cell (FillGaps).
+std::vector<Candidate> GapCandidates(const PlanningContext& ctx, const std::vector<int>& seg_of_col,
+                                     const AsipOptions& o, const std::vector<uint32_t>& count) {
   const TargetSurface& ts = ctx.surface();
   const int rows = ts.rows();
   const double clearance = ctx.options().uav.radius_m + o.viewpoints.margin_m;
@@ -49,7 +50,7 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
     // Candidates at every second column that holds an unseen cell, aimed at its lowest one.
     int row = -1;
     for (int r = 0; r < rows && row < 0; ++r) {
-      if ((*count)[c * rows + r] == 0) row = r;
+      if (count[c * rows + r] == 0) row = r;
     }
     if (row < 0 || (with_gap++ % 2) != 0) continue;
     const CellColumn& col = ts.columns[c];
@@ -88,6 +89,14 @@ std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<in
       }
     }
   }
+  return pool;
+}
+
+// Viewpoints aimed at cells that no viewpoint sees yet, chosen greedily by new area.
+std::vector<Candidate> FillGaps(const PlanningContext& ctx, const std::vector<int>& seg_of_col,
+                                const AsipOptions& o, std::vector<uint32_t>* count) {
+  const TargetSurface& ts = ctx.surface();
+  std::vector<Candidate> pool = GapCandidates(ctx, seg_of_col, o, *count);
   // Lazy greedy on new area.
   auto gain = [&](const Candidate& k) {
     double a = 0.0;
