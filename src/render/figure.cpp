@@ -15,9 +15,9 @@ namespace asip {
 
 namespace {
 
-// ", at GSD <= G mm/px" when the coverage counts a GSD limit.
+// ", <= G mm/px" when the coverage counts a GSD limit.
 std::string GsdNote(const EvalOptions& eval) {
-  return eval.gsd_max_mm > 0 ? fmt::format(", at GSD <= {:g} mm/px", eval.gsd_max_mm) : "";
+  return eval.gsd_max_mm > 0 ? fmt::format(", <= {:g} mm/px", eval.gsd_max_mm) : "";
 }
 
 }  // namespace

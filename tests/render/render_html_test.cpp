@@ -95,8 +95,7 @@ TEST(RenderHtml, GsdLayerIsHiddenUnlessTheEvaluationSetsALimit) {
   const auto shown = ViewerData(s, &input, at);
   EXPECT_EQ(shown["gsd"]["shown"], true);
   EXPECT_EQ(shown["gsd"]["reference_mm"], 3.0);
-  EXPECT_EQ(shown["metrics"][0].get<std::string>().find("at GSD <= 3 mm/px") == std::string::npos,
-            false);
+  EXPECT_EQ(shown["metrics"][0].get<std::string>().find("<= 3 mm/px") == std::string::npos, false);
   // The top view colours by band and lists the bands in its legend.
   const std::string svg = RenderFigureSvg(s, &input, at, "t");
   EXPECT_NE(svg.find("GSD &lt;= 1.5 mm/px"), std::string::npos);
