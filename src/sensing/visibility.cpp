@@ -36,6 +36,14 @@ VisibilityEvaluator::VisibilityEvaluator(const TargetSurface& surface,
   }
 }
 
+bool VisibilityEvaluator::WithinGsd(const CameraPose& pose, const Vec3& q, const Vec2& n) const {
+  if (max_gsd_mm_ <= 0) return true;
+  // GSD = 1000 k d / cos = 1000 k d^2 / (-ray . n); InView makes -ray . n > 0.
+  const Vec3 ray = q - pose.p;
+  const double facing = -(ray.x() * n.x() + ray.y() * n.y());
+  return gsd_k_mm_ * ray.squaredNorm() <= max_gsd_mm_ * facing;
+}
+
 template <typename Emit>
 void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const {
   const Vec2 c = Xy(pose.p);
@@ -69,12 +77,7 @@ void VisibilityEvaluator::ForEachSeen(const CameraPose& pose, Emit&& emit) const
         for (int row = 0; row < rows; ++row) {
           const Vec3 q(column.xy.x(), column.xy.y(), surface_.row_z[row]);
           if (!InView(frustum_, pose, trig, q, n)) continue;
-          if (max_gsd_mm_ > 0) {
-            // GSD = 1000 k d / cos = 1000 k d^2 / (-ray . n); InView makes -ray . n > 0.
-            const Vec3 ray = q - pose.p;
-            const double facing = -(ray.x() * n.x() + ray.y() * n.y());
-            if (gsd_k_mm_ * ray.squaredNorm() > max_gsd_mm_ * facing) continue;
-          }
+          if (!WithinGsd(pose, q, n)) continue;
           if (!checked_walls) {
             // The ray ends a hair in front of the face so that the face itself and the
             // edges meeting at its ends do not count as occluders.
@@ -109,7 +112,7 @@ bool VisibilityEvaluator::Sees(const CameraPose& pose, uint32_t cell) const {
   const Vec2 d = column.xy - c;
   if (d.norm() > frustum_.range_max || n.dot(d) >= 0) return false;
   const Vec3 q(column.xy.x(), column.xy.y(), surface_.row_z[surface_.RowOf(cell)]);
-  if (!InView(frustum_, pose, q, n)) return false;
+  if (!InView(frustum_, pose, q, n) || !WithinGsd(pose, q, n)) return false;
   const Vec2 end = column.xy + 1e-4 * n;
   if (occluders_.WallsBlock(c, end)) return false;
   std::vector<BoxCrossing> crossings;

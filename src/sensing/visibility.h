@@ -33,6 +33,9 @@ class VisibilityEvaluator {
   const CameraModel& camera() const { return camera_; }
 
  private:
+  // Whether the point q of a face with normal n, in view from pose, is seen within the GSD
+  // limit (always without one).
+  bool WithinGsd(const CameraPose& pose, const Vec3& q, const Vec2& n) const;
   template <typename Emit>
   void ForEachSeen(const CameraPose& pose, Emit&& emit) const;
   const TargetSurface& surface_;

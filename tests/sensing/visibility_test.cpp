@@ -41,12 +41,11 @@ TEST(Visibility, BoxInFrontCastsItsShadow) {
 }
 
 // Sees(pose, cell) agrees with SeenCells for every cell, over fixed-seed random poses in a
-// generated scene with hidden boxes.
+// generated scene with hidden boxes, with and without a GSD limit.
 TEST(Visibility, SeesAgreesWithSeenCells) {
   const Scene scene = test::GeneratedScene(2, 7, 4);
   const TargetSurface surface = BuildTargetSurface(scene, 0.2);
   const OcclusionIndex occ = BuildOcclusion(scene, WorldKind::kTrue);
-  const VisibilityEvaluator vis(surface, occ, CameraModel{});
   std::mt19937 rng(5);
   Vec2 lo = scene.boundary.front(), hi = lo;
   for (const Vec2& p : scene.boundary) {
@@ -57,6 +56,8 @@ TEST(Visibility, SeesAgreesWithSeenCells) {
       uz(0.3, scene.wall_height - 0.3), uyaw(-3.1, 3.1), upitch(-0.4, 0.4);
   int seen_total = 0;
   for (int k = 0; k < 40; ++k) {
+    // Every other pose with a GSD limit of 1.5 mm/px.
+    const VisibilityEvaluator vis(surface, occ, CameraModel{}, k % 4 < 2 ? 0.0 : 1.5);
     const CameraPose pose{Vec3(ux(rng), uy(rng), uz(rng)), uyaw(rng), k % 2 ? upitch(rng) : 0.0};
     std::vector<uint32_t> cells;
     vis.SeenCells(pose, &cells);
