@@ -70,7 +70,7 @@ struct RunMetrics {
   double duration_s = 0.0;
   double mean_abs_dyaw_rad = 0.0;  ///< yaw held at each visit (0 when no visits)
   int n_visits = 0;
-  int replacement_viewpoints = 0;  ///< viewpoints coverage repair inserted (simulated runs)
+  int replacement_viewpoints = 0;          ///< viewpoints coverage repair inserted (simulated runs)
   double min_clearance_m = 0.0;            ///< to true walls and obstacles over all samples
   int collisions = 0;                      ///< entries into clearance < the UAV radius
   double occluded_region_coverage = -1.0;  ///< -1 when the run has no plan or no such region
