@@ -85,10 +85,7 @@ class CoverageRepair {
                                    const LiveView& live,
                                    const std::function<bool(const Vec3&)>& reachable) const;
 
-  /// Whether the camera has seen `cell` so far (Track).
-  bool Seen(uint32_t cell) const { return seen_[cell] != 0; }
   const TargetSurface& surface() const { return surface_; }
-  const CoverageRepairOptions& options() const { return options_; }
   /// Reference walls, for the insertion's line-of-sight test.
   const OcclusionIndex& walls() const { return walls_; }
 
