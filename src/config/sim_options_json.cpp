@@ -118,6 +118,7 @@ void ReadFaults(const Json& j, FaultOptions* f) {
   Read(s, p, "drift_m_per_sqrt_s", 0.0, 10.0, &e.drift_m_per_sqrt_s);
   Read(s, p, "jump_rate_hz", 0.0, 100.0, &e.jump_rate_hz);
   Read(s, p, "jump_std_m", 0.0, 10.0, &e.jump_std_m);
+  Read(s, p, "imu_bias_m_s2", 0.0, 10.0, &e.imu_bias_m_s2);
   Read(s, p, "seed", 0, kMaxUint64, &f->seed);
   Read(s, p, "lidar_dropout_at_s", 0.0, 1e7, &f->lidar_dropout_at_s);
   Read(s, p, "lidar_dropout_s", 0.0, 1e7, &f->lidar_dropout_s);

@@ -27,6 +27,9 @@ SoakFaultDraw DrawSoakFaults(std::mt19937_64& rng, uint64_t seed) {
   f.estimate.position_noise_m = 0.01;
   f.estimate.velocity_noise_m_s = 0.02;
   f.estimate.yaw_noise_rad = 0.005;
+  // ... and the accelerometer bias it leaves (1 mg), which drifts the dead reckoning when the
+  // odometry is lost.
+  f.estimate.imu_bias_m_s2 = 0.01;
   // Every draw is made whether or not its fault is kept, so that each fault's draws stay put.
   const double u_drift = Uniform01(rng), drift = Between(rng, 0.002, 0.01);
   const double u_lidar = Uniform01(rng), lidar_at = Between(rng, kFaultFrom, kFaultTo),

@@ -51,6 +51,7 @@ nlohmann::ordered_json FaultOptionsToJson(const FaultOptions& f) {
   j["drift_m_per_sqrt_s"] = e.drift_m_per_sqrt_s;
   j["jump_rate_hz"] = e.jump_rate_hz;
   j["jump_std_m"] = e.jump_std_m;
+  j["imu_bias_m_s2"] = e.imu_bias_m_s2;
   j["seed"] = f.seed;
   j["lidar_dropout_at_s"] = f.lidar_dropout_at_s;
   j["lidar_dropout_s"] = f.lidar_dropout_s;
@@ -79,10 +80,10 @@ void ValidateFaultOptions(const FaultOptions& f) {
   const EstimateOptions& e = f.estimate;
   const double non_negative[] = {e.position_noise_m,   e.velocity_noise_m_s, e.yaw_noise_rad,
                                  e.drift_m_per_sqrt_s, e.jump_rate_hz,       e.jump_std_m,
-                                 f.lidar_dropout_at_s, f.lidar_dropout_s,    f.depth_dropout_at_s,
-                                 f.depth_dropout_s,    f.odom_lost_at_s,     f.odom_lost_s,
-                                 f.gust_accel_m_s2,    f.gust_rate_hz,       f.actuator_lag_s,
-                                 f.person_speed_m_s,   f.person_yield_m};
+                                 e.imu_bias_m_s2,      f.lidar_dropout_at_s, f.lidar_dropout_s,
+                                 f.depth_dropout_at_s, f.depth_dropout_s,    f.odom_lost_at_s,
+                                 f.odom_lost_s,        f.gust_accel_m_s2,    f.gust_rate_hz,
+                                 f.actuator_lag_s,     f.person_speed_m_s,   f.person_yield_m};
   for (double v : non_negative) {
     if (!(v >= 0) || !std::isfinite(v)) {
       throw std::invalid_argument(

@@ -26,6 +26,9 @@ struct EstimateOptions {
   double drift_m_per_sqrt_s = 0.0;
   double jump_rate_hz = 0.0;  ///< relocalisation jumps per second (Poisson); 0: none [1/s]
   double jump_std_m = 0.0;    ///< at a jump the drift becomes a fresh offset of this std [m]
+  /// The accelerometer's constant bias: std on each axis, drawn once per mission; it is what
+  /// makes dead reckoning drift while the odometry is lost [m/s^2].
+  double imu_bias_m_s2 = 0.0;
 };
 
 /// Faults of one mission (each off by default) and the flight logic's reactions to stale data.

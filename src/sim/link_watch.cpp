@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace asip {
 
@@ -16,6 +17,37 @@ constexpr double kHoldKp = 2.0, kHoldKd = 2.5, kDescentKv = 2.0;
 constexpr double kLandedWithin = 0.02, kLandedSpeed = 0.05;
 // The landing stops this far above the UAV radius over what is below [m].
 constexpr double kLandingMargin = 0.05;
+// While blind the UAV keeps this far beyond its radius from the LiDAR's returns at its height,
+// and counts returns within this height of the sensor as at its height [m].
+constexpr double kKeepOutMargin = 0.2;
+
+// The offset from the sensor of the scan's nearest return within `band` of its height
+// (returns above and below belong to the ceiling, the floor or the landing surface).
+bool NearestSideReturn(const Scan& scan, double band, Vec3* offset) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    if (!scan.hit[i]) continue;
+    const Vec3 d = scan.points[i] - scan.origin;
+    if (std::abs(d.z()) > band) continue;
+    const double n = d.head<2>().norm();
+    if (n < best) {
+      best = n;
+      *offset = d;
+    }
+  }
+  return std::isfinite(best);
+}
+
+// The height of the sensor over the scan's nearest return below it.
+bool NearestBelow(const Scan& scan, double* height) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    if (scan.hit[i]) best = std::min(best, scan.origin.z() - scan.points[i].z());
+  }
+  if (!std::isfinite(best)) return false;
+  *height = best;
+  return true;
+}
 
 }  // namespace
 
@@ -23,9 +55,15 @@ LinkWatch::LinkWatch(const SimOptions& o, LiveMaps* maps, bool enabled)
     : o_(o), maps_(*maps), enabled_(enabled), dt_(1.0 / o.control.physics_hz) {}
 
 void LinkWatch::Insert(const Scan& scan, Sensor sensor) {
-  if (sensor == Sensor::kLidar) lidar_seen_ = true;
+  if (sensor == Sensor::kLidar) {
+    lidar_seen_ = true;
+    Vec3 offset = Vec3::Zero();
+    nearest_valid_ = NearestSideReturn(scan, o_.uav.radius_m, &offset);
+    if (nearest_valid_) nearest_ = p_.head<2>() + offset.head<2>();
+  }
+  if (sensor == Sensor::kDown) below_valid_ = NearestBelow(scan, &below_);
   if (sensor == Sensor::kDepth) depth_seen_ = true;
-  maps_.Insert(scan, sensor);
+  if (!blind_) maps_.Insert(scan, sensor);  // without odometry a scan has no pose to go in at
 }
 
 std::string LinkWatch::StaleReason(const VehicleState& s) const {
@@ -51,22 +89,29 @@ LinkWatch::Action LinkWatch::Observe(const VehicleState& s, const Vec3& a) {
   if (lidar_seen_) lidar_at_ = s.t;
   if (depth_seen_) depth_at_ = s.t;
   lidar_seen_ = depth_seen_ = false;
-  if (s.odom_age_s > 0) {  // dead reckoning from the last fresh estimate
+  const bool was_blind = blind_;
+  blind_ = s.odom_age_s > 0;
+  if (blind_) {  // dead reckoning from the last fresh estimate
+    const Vec3 acc = s.has_imu ? s.imu_accel : a;
     const double dt = s.t - t_;
-    p_ += v_ * dt + 0.5 * a * dt * dt;
-    v_ += a * dt;
+    p_ += v_ * dt + 0.5 * acc * dt * dt;
+    v_ += acc * dt;
   } else {
     p_ = s.p;
     v_ = s.v;
   }
   t_ = s.t;
   if (action_ != Action::kFly) held_s_ += dt_;
+  if (blind_ && action_ != Action::kFly) KeepOff();
   if (action_ == Action::kLand) {
-    if (std::abs(p_.z() - hold_p_.z()) <= kLandedWithin && v_.norm() < kLandedSpeed &&
+    if (was_blind && !blind_ && stop_reason_.empty()) {  // land where the UAV is found to be
+      hold_p_ = Vec3(p_.x(), p_.y(), std::min(hold_p_.z(), LandingHeight()));
+    }
+    if (std::abs(HeightToGo()) <= kLandedWithin && v_.norm() < kLandedSpeed &&
         stop_reason_.empty()) {
       stop_reason_ = fmt::format(
           "odometry lost for more than {:g} s: landed in place at ({:.2f}, {:.2f}, {:.2f})",
-          f.land_after_s, hold_p_.x(), hold_p_.y(), hold_p_.z());
+          f.land_after_s, p_.x(), p_.y(), p_.z());
     }
     return action_;
   }
@@ -96,10 +141,27 @@ Vec3 LinkWatch::Input() const {
   Vec3 a = kHoldKp * (hold_p_ - p_) - kHoldKd * v_;
   if (action_ == Action::kLand) {
     const double speed = o_.faults.land_speed_m_s;
-    const double vz = std::clamp(kDescentKv * (hold_p_.z() - p_.z()), -speed, speed);
+    const double vz = std::clamp(-kDescentKv * HeightToGo(), -speed, speed);
     a.z() = kDescentKv * (vz - v_.z());
   }
   return a.cwiseMax(-a_max).cwiseMin(a_max);
+}
+
+double LinkWatch::HeightToGo() const {
+  if (blind_ && below_valid_) return below_ - (o_.uav.radius_m + kLandingMargin);
+  return p_.z() - hold_p_.z();
+}
+
+void LinkWatch::KeepOff() {
+  if (!nearest_valid_) return;
+  const double keep_out = o_.uav.radius_m + kKeepOutMargin;
+  const Vec2 d = nearest_ - p_.head<2>();
+  const double n = d.norm();
+  if (n >= keep_out || n <= 0) return;
+  // The hold point goes back to keep_out from the return, along the line from it to the UAV.
+  const Vec2 away = -d / n;
+  const double along = (hold_p_.head<2>() - nearest_).dot(away);
+  if (along < keep_out) hold_p_.head<2>() += away * (keep_out - along);
 }
 
 double LinkWatch::LandingHeight() const {

@@ -71,7 +71,7 @@ void SimVehicle::Step(const Vec3& a, double yaw_goal, bool /*control*/, ScanSink
   const bool contact = c < o_.uav.radius_m;
   if (contact && !in_contact_) ++collisions_;
   in_contact_ = contact;
-  estimate_ = estimator_.Estimate(s_);
+  estimate_ = estimator_.Estimate(s_, acc);
   const MovingObstacle* person = person_.active() ? &person_ : nullptr;
   if (estimator_.exact()) {
     sensors_.Update(step_, s_.p, s_.yaw, sink, person);

@@ -12,6 +12,10 @@ Vec3 GaussianVec(std::mt19937_64& rng, double std) {
   return std * Vec3(x, y, z);
 }
 
+// The accelerometer bias's own stream, so that drawing it leaves the estimate's draws as they
+// are without a bias.
+constexpr uint64_t kImuStream = 0xbf58476d1ce4e5b9ULL;
+
 }  // namespace
 
 StateEstimator::StateEstimator(const FaultOptions& f, double dt) : f_(f), dt_(dt), rng_(f.seed) {
@@ -19,9 +23,20 @@ StateEstimator::StateEstimator(const FaultOptions& f, double dt) : f_(f), dt_(dt
   exact_ =
       !(e.position_noise_m > 0 || e.velocity_noise_m_s > 0 || e.yaw_noise_rad > 0 ||
         e.drift_m_per_sqrt_s > 0 || (e.jump_rate_hz > 0 && e.jump_std_m > 0) || f.odom_lost_s > 0);
+  if (e.imu_bias_m_s2 > 0) {
+    std::mt19937_64 imu_rng(f.seed ^ kImuStream);
+    imu_bias_ = GaussianVec(imu_rng, e.imu_bias_m_s2);
+  }
 }
 
-VehicleState StateEstimator::Estimate(const VehicleState& truth) {
+VehicleState StateEstimator::Estimate(const VehicleState& truth, const Vec3& accel) {
+  VehicleState s = EstimateOdometry(truth);
+  s.imu_accel = accel + imu_bias_;
+  s.has_imu = true;
+  return s;
+}
+
+VehicleState StateEstimator::EstimateOdometry(const VehicleState& truth) {
   if (exact_) return truth;
   const EstimateOptions& e = f_.estimate;
   const bool lost = f_.odom_lost_s > 0 && truth.t >= f_.odom_lost_at_s &&

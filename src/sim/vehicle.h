@@ -19,6 +19,10 @@ struct VehicleState {
   double yaw = 0.0;       ///< heading from +x toward +y [rad]
   /// Age of the odometry that p, v and yaw come from, at t; 0: fresh [s].
   double odom_age_s = 0.0;
+  /// The accelerometer's reading over the last step, world frame, gravity removed: what
+  /// carries dead reckoning while the odometry is lost; valid when `has_imu` [m/s^2].
+  Vec3 imu_accel = Vec3::Zero();
+  bool has_imu = false;
 };
 
 /// Where range scans go (the live maps).

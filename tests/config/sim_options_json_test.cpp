@@ -57,7 +57,7 @@ SimOptions Modified() {
   o.control.mpc.position_weight = 2, o.control.mpc.velocity_weight = 0.5,
   o.control.mpc.input_weight = 0.2;
   o.control.follow.v_ref = 0.8, o.control.follow.a_ref = 0.5;
-  o.control.execution = ExecutionMode::kClusters, o.control.legs.waypoint_tolerance_m = 0.15;
+  o.control.execution = ExecutionMode::kStop, o.control.legs.waypoint_tolerance_m = 0.15;
   o.control.legs.cluster_sample_s = 0.04;
   ClusterFlightOptions& k = o.control.clusters;
   k.visit_tolerance_m = 0.25, k.visit_yaw_tolerance_deg = 4, k.capture_speed_max_m_s = 0.5;
@@ -201,6 +201,7 @@ FaultOptions ModifiedFaults() {
   EstimateOptions& e = f.estimate;
   e.position_noise_m = 0.01, e.velocity_noise_m_s = 0.02, e.yaw_noise_rad = 0.005;
   e.drift_m_per_sqrt_s = 0.004, e.jump_rate_hz = 0.05, e.jump_std_m = 0.03;
+  e.imu_bias_m_s2 = 0.01;
   f.seed = 18446744073709551615ull;
   f.lidar_dropout_at_s = 3, f.lidar_dropout_s = 1.5, f.depth_dropout_at_s = 4;
   f.depth_dropout_s = 2, f.odom_lost_at_s = 7, f.odom_lost_s = 0.8;

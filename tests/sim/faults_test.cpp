@@ -42,7 +42,7 @@ TEST(StateEstimator, IsExactByDefault) {
   StateEstimator e(f, kDt);
   EXPECT_TRUE(e.exact());
   const VehicleState s = At(1.0, Vec3(1, 2, 3));
-  const VehicleState q = e.Estimate(s);
+  const VehicleState q = e.Estimate(s, Vec3::Zero());
   EXPECT_EQ(q.p, s.p);
   EXPECT_EQ(q.odom_age_s, 0.0);
 }
@@ -55,7 +55,7 @@ TEST(StateEstimator, DriftIsARandomWalkGrowingWithTheSquareRootOfTime) {
   for (int r = 0; r < runs; ++r) {
     f.seed = static_cast<uint64_t>(r + 1);
     StateEstimator e(f, kDt);
-    for (int k = 1; k <= steps; ++k) e.Estimate(At(k * kDt, Vec3::Zero()));
+    for (int k = 1; k <= steps; ++k) e.Estimate(At(k * kDt, Vec3::Zero()), Vec3::Zero());
     sum_sq += e.drift().squaredNorm();
   }
   // Per axis the variance is 0.01^2 * 50 s; three axes.
@@ -69,7 +69,7 @@ TEST(StateEstimator, RelocalisationJumpsArriveAtTheirRate) {
   f.estimate.jump_std_m = 0.05;
   StateEstimator e(f, kDt);
   const int steps = 50000;  // 1000 s: 500 jumps expected, std sqrt(500) ~ 22
-  for (int k = 1; k <= steps; ++k) e.Estimate(At(k * kDt, Vec3::Zero()));
+  for (int k = 1; k <= steps; ++k) e.Estimate(At(k * kDt, Vec3::Zero()), Vec3::Zero());
   EXPECT_NEAR(e.jumps(), 500, 90);
   EXPECT_GT(e.drift().norm(), 0.0);  // the drift is the last jump's offset (no random walk)
   EXPECT_LT(e.drift().norm(), 0.05 * 6);
@@ -82,7 +82,7 @@ TEST(StateEstimator, LostOdometryFreezesTheEstimateAndAgesIt) {
   StateEstimator e(f, kDt);
   VehicleState q;
   for (int k = 1; k <= 100; ++k) {
-    q = e.Estimate(At(k * kDt, Vec3(k * kDt, 0, 1)));
+    q = e.Estimate(At(k * kDt, Vec3(k * kDt, 0, 1)), Vec3::Zero());
     const double t = k * kDt;
     if (!(t >= 1.0 && t < 1.0 + 0.5)) {
       EXPECT_NEAR(q.p.x(), t, 1e-12) << t;
@@ -93,6 +93,32 @@ TEST(StateEstimator, LostOdometryFreezesTheEstimateAndAgesIt) {
       EXPECT_NEAR(q.t, t, 1e-12);
     }
   }
+}
+
+TEST(StateEstimator, TheAccelerometerReadsTheAccelerationPlusItsBiasEvenWhileOdometryIsLost) {
+  FaultOptions f;
+  f.odom_lost_at_s = 0.5;
+  f.odom_lost_s = 1.0;
+  const Vec3 accel(0.3, -0.2, 0.1);
+  StateEstimator unbiased(f, kDt);
+  EXPECT_EQ(unbiased.imu_bias(), Vec3::Zero());
+  const VehicleState q = unbiased.Estimate(At(1.0, Vec3::Zero()), accel);  // lost at 1 s
+  EXPECT_GT(q.odom_age_s, 0.0);
+  EXPECT_TRUE(q.has_imu);
+  EXPECT_EQ(q.imu_accel, accel);
+  // The bias is one draw per mission of std imu_bias_m_s2 per axis: over 400 seeds its mean
+  // square is 3 std^2, and every reading of a mission carries the same bias.
+  f.estimate.imu_bias_m_s2 = 0.02;
+  double sum_sq = 0.0;
+  for (int r = 0; r < 400; ++r) {
+    f.seed = static_cast<uint64_t>(r + 1);
+    StateEstimator e(f, kDt);
+    const Vec3 b = e.imu_bias();
+    sum_sq += b.squaredNorm();
+    EXPECT_NEAR((e.Estimate(At(0.1, Vec3::Zero()), accel).imu_accel - accel - b).norm(), 0, 1e-15);
+    EXPECT_NEAR((e.Estimate(At(0.9, Vec3::Zero()), accel).imu_accel - accel - b).norm(), 0, 1e-15);
+  }
+  EXPECT_NEAR(sum_sq / 400, 3 * 0.02 * 0.02, 0.15 * 3 * 0.02 * 0.02);
 }
 
 TEST(Disturbance, ActuatorLagIsFirstOrder) {
@@ -210,9 +236,10 @@ TEST(LinkWatch, SensorDropoutBrakesAndHoldsThenTheMissionGoesOn) {
   // Held from 0.3 s after the depth camera's last image (2.8 s; 5 Hz) until the first scans
   // after the window (5.0 s).
   EXPECT_NEAR(r.link_hold_s, 5.0 - 3.1, 0.05);
-  // Braked from the flight's speed to rest within a second, then still.
-  EXPECT_GT(MaxSpeed(clean.run, 3.2, 3.2), 0.3);
-  EXPECT_LT(MaxSpeed(r.run, 4.4, 5.0), 0.05);
+  // Braked from the flight's speed (cluster flight's, near v_max) to rest within 1.5 s, then
+  // still.
+  EXPECT_GT(MaxSpeed(clean.run, 3.2, 3.2), 0.8);
+  EXPECT_LT(MaxSpeed(r.run, 4.6, 5.0), 0.05);
   EXPECT_GT(r.sim_time_s, clean.sim_time_s + 1.0);  // the hold costs time
   EXPECT_TRUE(r.stop_reason.empty());
 }
@@ -241,10 +268,10 @@ TEST(LinkWatch, ShortOdometryLossHoldsLongLossLandsInPlace) {
   EXPECT_EQ(landed.run.metrics["stop_reason"], landed.stop_reason);
   ASSERT_FALSE(landed.unreachable.empty());
   for (const Unreachable& u : landed.unreachable) EXPECT_EQ(u.reason, landed.stop_reason);
-  // Down to the UAV radius and the margin over the floor (the down sensor's returns make the
-  // live map's lowest voxel layer, 0.1 m, occupied), at rest, well before the time limit.
+  // Down to the UAV radius and the margin over the floor, as the downward range sensor measures
+  // it while blind, at rest, well before the time limit.
   const TrajectorySample& end = landed.run.trajectory.back();
-  EXPECT_NEAR(end.p.z(), 0.1 + o.uav.radius_m + 0.05, 0.03);
+  EXPECT_NEAR(end.p.z(), o.uav.radius_m + 0.05, 0.03);
   EXPECT_LT(end.v.norm(), 0.1);
   EXPECT_LT(landed.sim_time_s, 3.0 + 5.0 + 10.0);
   EXPECT_FALSE(landed.timed_out);
