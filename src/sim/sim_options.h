@@ -74,8 +74,8 @@ struct SimControlOptions {
   LegPlannerOptions legs;          ///< guide paths and their B-splines (ViGO-style)
   MpcOptions mpc;                  ///< the tracking MPC (its dt is set from control_hz)
   FollowOptions follow;            ///< the reference along the path
-  ExecutionMode execution = ExecutionMode::kStop;  ///< stop at every viewpoint, or fly clusters
-  ClusterFlightOptions clusters;                   ///< cluster flight
+  ExecutionMode execution = ExecutionMode::kClusters;  ///< fly clusters, or stop at every viewpoint
+  ClusterFlightOptions clusters;                       ///< cluster flight
 };
 
 /// When the mission re-plans a leg, skips a viewpoint or stops, and which viewpoints it flies.
