@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "sensing/cell_ray.h"
 #include "sensing/visibility.h"
 
 namespace asip {
@@ -93,14 +94,7 @@ void ViewAnglePlanner::ForEachInRange(const Vec3& p, Emit&& emit) const {
 // face's own wall voxels would block it otherwise), crosses no occupied voxel.
 bool ViewAnglePlanner::RayFree(const VoxelMap& map, const Vec3& p, size_t sample,
                                UnknownAs unknown) const {
-  const uint32_t cell = samples_[sample].cell;
-  const Vec3 q = surface_.CellCentre(cell);
-  const Vec2& n = surface_.CellNormal(cell);
-  const Vec3 d = q - p;
-  const double dist = d.norm();
-  const double cos_inc = -(n.x() * d.x() + n.y() * d.y()) / dist;
-  const double back = std::min(0.5 * dist, options_.ray_end_margin_m / std::max(cos_inc, 0.2));
-  return map.RayFree(p, q - d * (back / dist), unknown);
+  return CellRayFree(map, surface_, p, samples_[sample].cell, options_.ray_end_margin_m, unknown);
 }
 
 void ViewAnglePlanner::Rescore(Sample* s) const {

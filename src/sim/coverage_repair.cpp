@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sensing/cell_ray.h"
 #include "sim/map_field.h"
 #include "world/occluders.h"
 
@@ -70,14 +71,7 @@ void CoverageRepair::Done(int id) {
 }
 
 bool CoverageRepair::RayFree(const VoxelMap& map, const Vec3& p, uint32_t cell) const {
-  const Vec3 q = surface_.CellCentre(cell);
-  const Vec2& n = surface_.CellNormal(cell);
-  const Vec3 d = q - p;
-  const double dist = d.norm();
-  if (dist < 1e-9) return true;
-  const double cos_inc = -(n.x() * d.x() + n.y() * d.y()) / dist;
-  const double back = std::min(0.5 * dist, options_.ray_margin_m / std::max(cos_inc, 0.2));
-  return map.RayFree(p, q - d * (back / dist), UnknownAs::kFree);
+  return CellRayFree(map, surface_, p, cell, options_.ray_margin_m, UnknownAs::kFree);
 }
 
 void CoverageRepair::Track(const CameraPose& pose, const VoxelMap& unexplained) {
