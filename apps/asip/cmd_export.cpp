@@ -28,7 +28,8 @@ void AddExport(CLI::App& app) {
       ->required();
   cmd->add_option("--format", a->format,
                   "csv: one row per viewpoint / trajectory sample (t,x,y,z,yaw); qgc: "
-                  "QGroundControl mission (.plan, needs --origin); ply: target cells coloured "
+                  "QGroundControl mission (.plan, needs --origin; a plan with sorties gives one "
+                  "per sortie, NAME-sortie-K.plan for --out NAME.plan); ply: target cells coloured "
                   "seen / unseen plus the path (needs --scene); json: the plan or run itself")
       ->required()
       ->check(CLI::IsMember({"csv", "qgc", "ply", "json"}));
@@ -57,6 +58,17 @@ void AddExport(CLI::App& app) {
     const PlanOrRun input = LoadPlanOrRun(a->input);
     const Plan* plan = std::get_if<Plan>(&input);
     const Run* run = std::get_if<Run>(&input);
+    if (a->format == "qgc" && plan && !plan->sorties.empty()) {
+      // One mission per sortie, every text made before any file is written.
+      const std::vector<std::string> missions = SortiesToQgc(*plan, *origin, a->qgc);
+      for (size_t k = 0; k < missions.size(); ++k) {
+        WriteFileAtomic(SortieFileName(a->out, static_cast<int>(k)), missions[k]);
+      }
+      std::cout << fmt::format("wrote {} ... {} ({} sorties)\n", SortieFileName(a->out, 0),
+                               SortieFileName(a->out, static_cast<int>(missions.size()) - 1),
+                               missions.size());
+      return;
+    }
     std::string text;
     if (a->format == "csv") {
       text = plan ? PlanToCsv(*plan, origin) : RunToCsv(*run, origin);

@@ -11,6 +11,7 @@
 #include "formats/scene_json.h"
 #include "global/gsd_target.h"
 #include "global/planner.h"
+#include "global/sorties.h"
 
 namespace asip::cli {
 
@@ -20,7 +21,8 @@ void AddPlan(CLI::App& app) {
   struct Args {
     std::string scene, out, config, method = "asip";
     bool no_timing = false;
-    double gsd_mm = -1.0, overlap = -1.0;  // < 0: not given
+    double gsd_mm = -1.0, overlap = -1.0;        // < 0: not given
+    double max_flight_s = -1.0, reserve = -1.0;  // < 0: not given
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
@@ -41,6 +43,15 @@ void AddPlan(CLI::App& app) {
                   "With --gsd-mm: share of a footprint overlapping its neighbours', along the "
                   "wall and between rows (config key gsd.overlap, default 0.2)")
       ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--max-flight-s", a->max_flight_s,
+                  "Split the tour into sorties of at most this flight time, s, the reserve "
+                  "included, each from the take-off point or a landing point of the scene back "
+                  "to one (config key sorties.max_flight_s; 0: one flight)")
+      ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--reserve", a->reserve,
+                  "With --max-flight-s: share of it kept in reserve at landing (config key "
+                  "sorties.reserve, default 0.2)")
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_flag("--no-timing", a->no_timing,
                 "Write wall-clock figures as 0 so that the same inputs give a byte-identical file");
   cmd->callback([a] {
@@ -56,7 +67,21 @@ void AddPlan(CLI::App& app) {
       const std::string where = a->gsd_mm >= 0 ? "--gsd-mm" : a->config + ": gsd.target_mm";
       CheckFlag(where.c_str(), [&] { GsdGeometryOf(options.common.camera, options.common.gsd); });
     }
-    Plan plan = PlanScene(scene, a->method, options);
+    if (a->max_flight_s >= 0) options.common.sorties.max_flight_s = a->max_flight_s;
+    if (a->reserve >= 0) options.common.sorties.reserve = a->reserve;
+    if (a->reserve >= 0 && options.common.sorties.max_flight_s <= 0) {
+      throw InputError(
+          "--reserve: needs a flight time (--max-flight-s or sorties.max_flight_s in "
+          "--config)");
+    }
+    Plan plan;
+    try {
+      plan = PlanScene(scene, a->method, options);
+    } catch (const SortieError& e) {
+      const std::string where =
+          a->max_flight_s >= 0 ? "--max-flight-s" : a->config + ": sorties.max_flight_s";
+      throw InputError(fmt::format("{}: {}", where, e.what()));
+    }
     const double plan_time_s = plan.metrics["plan_time_s"].get<double>();
     if (a->no_timing) OmitTimings(&plan);
     SavePlan(plan, a->out);
@@ -68,6 +93,7 @@ void AddPlan(CLI::App& app) {
         100 * m["coverage"].get<double>(), m["length_m"].get<double>(),
         m["mean_abs_dyaw_rad"].get<double>(), plan_time_s);
     if (m.contains("gsd")) std::cout << FormatGsdRecord(m["gsd"]);
+    if (m.contains("sorties")) std::cout << FormatSortieRecord(m["sorties"]);
   });
 }
 

@@ -70,6 +70,7 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
       k["timing"] = "omitted";
       k["camera"]["intrinsics"] = {{"fx", 0}, {"fy", 0}, {"cx", 0}, {"cy", 0}};
       k["gsd"] = {{"target_mm", 0}, {"overlap", 0}};
+      k["sorties"] = SortieOptionsToJson(SortieOptions{});
       return k;
     }();
     io_internal::RejectUnknownKeys(j, "", kKnown);
@@ -88,6 +89,11 @@ GlobalPlanOptions PlanOptionsFromJson(const Json& j, const std::string& file, Gl
     const Json& gsd = Section(j, "", "gsd");
     Read(gsd, "gsd", "target_mm", 0.0, 1000.0, &o.common.gsd.gsd_mm);
     Read(gsd, "gsd", "overlap", 0.0, 0.9, &o.common.gsd.overlap);
+    const Json& sorties = Section(j, "", "sorties");
+    Read(sorties, "sorties", "max_flight_s", 0.0, 1e6, &o.common.sorties.max_flight_s);
+    Read(sorties, "sorties", "reserve", 0.0, 0.9, &o.common.sorties.reserve);
+    Read(sorties, "sorties", "max_rotations", 1, 1e6, &o.common.sorties.max_rotations);
+    Read(sorties, "sorties", "reverse", 0, 1, &o.common.sorties.reverse);
     const Json& uav = Section(j, "", "uav");
     Read(uav, "uav", "radius_m", 0.01, 5.0, &o.common.uav.radius_m);
     Read(uav, "uav", "margin_m", 0.0, 5.0, &o.common.travel.margin_m);

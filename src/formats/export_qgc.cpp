@@ -5,6 +5,8 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <optional>
 
 #include "formats/json_util.h"
@@ -16,6 +18,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kTakeoff = 22;     // MAV_CMD_NAV_TAKEOFF
 constexpr int kWaypoint = 16;    // MAV_CMD_NAV_WAYPOINT
+constexpr int kLand = 21;        // MAV_CMD_NAV_LAND
 constexpr int kFrameRelAlt = 3;  // MAV_FRAME_GLOBAL_RELATIVE_ALT
 
 struct Point {
@@ -38,7 +41,7 @@ class Writer {
       lc_.Reverse(q.p.x(), q.p.y(), q.p.z(), lat, lon, h);
       const double alt = h - origin_.alt_m;
       Json params = Json::array();
-      if (q.command == kTakeoff) {
+      if (q.command == kTakeoff || q.command == kLand) {
         params = {0.0, 0.0, 0.0, nullptr, lat, lon, alt};
       } else {
         params = {q.hold_s,
@@ -86,9 +89,8 @@ class Writer {
   GeographicLib::LocalCartesian lc_;
 };
 
-}  // namespace
-
-std::string PlanToQgc(const Plan& plan, const GeoOrigin& origin, const QgcExportOptions& o) {
+// The mission items of a plan: take-off at the path's start, then the path's points.
+std::vector<Point> PlanPoints(const Plan& plan, const QgcExportOptions& o) {
   std::vector<Point> pts;
   const auto& vps = plan.viewpoints;
   size_t k = 0;
@@ -113,7 +115,38 @@ std::string PlanToQgc(const Plan& plan, const GeoOrigin& origin, const QgcExport
       pts.push_back({kWaypoint, v.p, v.yaw, o.hold_s});
     }
   }
-  return Writer(origin, o).Write(pts);
+  return pts;
+}
+
+}  // namespace
+
+std::string PlanToQgc(const Plan& plan, const GeoOrigin& origin, const QgcExportOptions& o) {
+  return Writer(origin, o).Write(PlanPoints(plan, o));
+}
+
+std::vector<std::string> SortiesToQgc(const Plan& plan, const GeoOrigin& origin,
+                                      const QgcExportOptions& o) {
+  std::map<int, const Viewpoint*> by_id;
+  for (const Viewpoint& v : plan.viewpoints) by_id[v.id] = &v;
+  std::vector<std::string> out;
+  for (const Sortie& s : plan.sorties) {
+    Plan one;
+    one.path = s.path;
+    if (one.path.empty()) one.path = {s.home};
+    for (int id : s.viewpoints) one.viewpoints.push_back(*by_id.at(id));
+    std::vector<Point> pts = PlanPoints(one, o);
+    if (pts.back().command == kWaypoint && (pts.back().p - s.land).norm() < 1e-3) pts.pop_back();
+    pts.push_back({kLand, s.land, std::nullopt, 0.0});
+    out.push_back(Writer(origin, o).Write(pts));
+  }
+  return out;
+}
+
+std::string SortieFileName(const std::string& path, int k) {
+  const std::filesystem::path p(path);
+  const std::string name =
+      fmt::format("{}-sortie-{}{}", p.stem().string(), k + 1, p.extension().string());
+  return (p.parent_path() / name).string();
 }
 
 std::string RunToQgc(const Run& run, const GeoOrigin& origin, const QgcExportOptions& o) {

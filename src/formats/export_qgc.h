@@ -24,6 +24,16 @@ struct QgcExportOptions {
 /// path gives its viewpoints in order. Home (plannedHomePosition) is the origin.
 std::string PlanToQgc(const Plan& plan, const GeoOrigin& origin, const QgcExportOptions& o = {});
 
+/// One .plan per sortie of the plan (none without sorties): take-off (22) at the sortie's home,
+/// its path as in PlanToQgc (the viewpoints with heading and hold time), and a landing
+/// (MAV_CMD_NAV_LAND, 21) at its landing point instead of a last waypoint there.
+std::vector<std::string> SortiesToQgc(const Plan& plan, const GeoOrigin& origin,
+                                      const QgcExportOptions& o = {});
+
+/// The file of sortie k (from 0) of a mission written to `path`: "dir/name-sortie-1.plan" for
+/// "dir/name.plan" and k = 0.
+std::string SortieFileName(const std::string& path, int k);
+
 /// A run as a .plan: take-off at the first sample, then samples run_spacing_m apart (and the
 /// last), each with the heading flown.
 std::string RunToQgc(const Run& run, const GeoOrigin& origin, const QgcExportOptions& o = {});

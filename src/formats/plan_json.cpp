@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "formats/json_util.h"
 
 namespace asip {
@@ -24,6 +26,62 @@ Json OptionalObject(const Json& j, const char* key, const std::string& prefix) {
   if (!j.contains(key)) return Json::object();
   RequireObject(j.at(key), JoinPath(prefix, key));
   return j.at(key);
+}
+
+std::vector<Vec3> ReadPoints(const Json& v, const std::string& path) {
+  RequireArray(v, path);
+  std::vector<Vec3> pts;
+  for (size_t i = 0; i < v.size(); ++i) pts.push_back(ReadVec3(v[i], IndexPath(path, i)));
+  return pts;
+}
+
+// The optional `sorties` array (docs/spec.md section 10.2); viewpoint ids must be the plan's.
+std::vector<Sortie> ReadSorties(const Json& j, const std::string& spath, const Plan& plan) {
+  RequireArray(j, spath);
+  std::vector<bool> known;
+  for (const Viewpoint& v : plan.viewpoints) {
+    if (v.id >= 0) known.resize(std::max(known.size(), static_cast<size_t>(v.id) + 1), false);
+    if (v.id >= 0) known[static_cast<size_t>(v.id)] = true;
+  }
+  std::vector<Sortie> sorties;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string path = IndexPath(spath, i);
+    const Json& s = j[i];
+    RequireObject(s, path);
+    Sortie out;
+    out.id = s.contains("id") ? ReadInt(s.at("id"), JoinPath(path, "id")) : static_cast<int>(i);
+    out.home = ReadVec3(RequireKey(s, "home", path), JoinPath(path, "home"));
+    out.land = ReadVec3(RequireKey(s, "land", path), JoinPath(path, "land"));
+    const std::string vp = JoinPath(path, "viewpoints");
+    const Json& ids = RequireKey(s, "viewpoints", path);
+    RequireArray(ids, vp);
+    for (size_t k = 0; k < ids.size(); ++k) {
+      const int id = ReadInt(ids[k], IndexPath(vp, k));
+      if (id < 0 || static_cast<size_t>(id) >= known.size() || !known[static_cast<size_t>(id)]) {
+        throw JsonPathError(IndexPath(vp, k), fmt::format("no viewpoint has id {}", id));
+      }
+      out.viewpoints.push_back(id);
+    }
+    if (s.contains("path")) out.path = ReadPoints(s.at("path"), JoinPath(path, "path"));
+    out.flight_time_s = ReadNumberOr(s, "flight_time_s", 0.0, path);
+    sorties.push_back(std::move(out));
+  }
+  return sorties;
+}
+
+Json SortiesToJson(const std::vector<Sortie>& sorties) {
+  Json out = Json::array();
+  for (const Sortie& s : sorties) {
+    Json path = Json::array();
+    for (const Vec3& p : s.path) path.push_back(ToJson(p));
+    out.push_back({{"id", s.id},
+                   {"home", ToJson(s.home)},
+                   {"land", ToJson(s.land)},
+                   {"viewpoints", s.viewpoints},
+                   {"flight_time_s", s.flight_time_s},
+                   {"path", path}});
+  }
+  return out;
 }
 
 }  // namespace
@@ -93,6 +151,9 @@ Plan PlanFromJson(const Json& j, const std::string& prefix) {
       plan.clusters.push_back(info);
     }
   }
+  if (j.contains("sorties")) {
+    plan.sorties = ReadSorties(j.at("sorties"), JoinPath(prefix, "sorties"), plan);
+  }
   return plan;
 }
 
@@ -125,6 +186,7 @@ Json PlanToJson(const Plan& plan) {
   Json path = Json::array();
   for (const Vec3& p : plan.path) path.push_back(ToJson(p));
   j["path"] = path;
+  if (!plan.sorties.empty()) j["sorties"] = SortiesToJson(plan.sorties);
   j["metrics"] = plan.metrics;
   return j;
 }

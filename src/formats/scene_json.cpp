@@ -77,6 +77,12 @@ Scene ParseScene(const Json& j) {
     s.has_start = true;
   }
   if (j.contains("defects")) s.defects = ReadDefects(j.at("defects"));
+  if (j.contains("landing_points")) {
+    const Json& lp = j.at("landing_points");
+    RequireArray(lp, "landing_points");
+    for (size_t i = 0; i < lp.size(); ++i)
+      s.landing_points.push_back(ReadVec3(lp[i], IndexPath("landing_points", i)));
+  }
   return s;
 }
 
@@ -132,6 +138,11 @@ std::string SceneToJsonText(const Scene& scene) {
       defects.push_back({{"points", pts}, {"width_mm", c.width_mm}});
     }
     j["defects"] = defects;
+  }
+  if (!scene.landing_points.empty()) {
+    Json landing = Json::array();
+    for (const Vec3& p : scene.landing_points) landing.push_back(ToJson(p));
+    j["landing_points"] = landing;
   }
   return DumpPretty(j);
 }

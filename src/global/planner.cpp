@@ -31,6 +31,21 @@ void RequirePlannerMethod(const std::string& method) {
   throw std::invalid_argument(fmt::format("unknown method '{}' (one of: {})", method, names));
 }
 
+namespace {
+
+// The plan's tour split into sorties from the start and the scene's landing points, travel in
+// the reference map; the record in metrics.sorties.
+void SplitPlanIntoSorties(const PlanningContext& ctx, const SortieOptions& o, Plan* plan) {
+  std::vector<Vec3> homes = {ctx.start()};
+  homes.insert(homes.end(), ctx.scene().landing_points.begin(), ctx.scene().landing_points.end());
+  const LegPath leg = [&ctx](const Vec3& a, const Vec3& b) { return ctx.travel().Path(a, b); };
+  SortieSplit split = SplitIntoSorties(*plan, homes, leg, ctx.options().uav, o);
+  plan->metrics["sorties"] = SortieMetrics(split, o);
+  plan->sorties = std::move(split.sorties);
+}
+
+}  // namespace
+
 Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOptions& given) {
   const double t0 = SteadySeconds();
   RequirePlannerMethod(method);
@@ -57,6 +72,10 @@ Plan PlanScene(const Scene& scene, const std::string& method, const GlobalPlanOp
   if (options.common.gsd.gsd_mm > 0) {
     plan.metrics["gsd"] =
         GsdReport(ctx, options, GsdGeometryOf(options.common.camera, options.common.gsd), plan);
+    plan.metrics["plan_time_s"] = SteadySeconds() - t0;
+  }
+  if (options.common.sorties.max_flight_s > 0) {
+    SplitPlanIntoSorties(ctx, options.common.sorties, &plan);
     plan.metrics["plan_time_s"] = SteadySeconds() - t0;
   }
   return plan;

@@ -63,6 +63,7 @@ nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o) {
       {"uav", {{"radius_m", o.uav.radius_m}, {"margin_m", o.travel.margin_m}}},
       {"travel", {{"grid_m", o.travel.grid_m}, {"merge_nodes_m", o.travel.merge_nodes_m}}}};
   if (o.gsd.gsd_mm > 0) j["gsd"] = {{"target_mm", o.gsd.gsd_mm}, {"overlap", o.gsd.overlap}};
+  if (o.sorties.max_flight_s > 0) j["sorties"] = SortieOptionsToJson(o.sorties);
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "global/sorties.h"
 #include "global/travel.h"
 #include "sensing/visibility.h"
 #include "world/occluders.h"
@@ -31,6 +32,8 @@ struct CommonPlanOptions {
   /// With gsd.gsd_mm > 0 the methods plan to that GSD (GsdPlanning) and a cell counts as seen
   /// only at that GSD or finer, in planning and in the plan's coverage.
   GsdTarget gsd;
+  /// With sorties.max_flight_s > 0 the tour is split into sorties that fit it (PlanScene).
+  SortieOptions sorties;
 };
 
 class PlanningContext {
@@ -95,7 +98,8 @@ Plan AssemblePlan(const PlanningContext& context, PlanDraft draft, double t0_s);
 /// Seconds on a steady clock, for plan_time_s.
 double SteadySeconds();
 
-/// camera, cell_size_m, uav, travel, and gsd {target_mm, overlap} when the target is on.
+/// camera, cell_size_m, uav, travel, gsd {target_mm, overlap} when the target is on, and
+/// sorties {max_flight_s, reserve, max_rotations} when they are.
 nlohmann::ordered_json CommonOptionsToJson(const CommonPlanOptions& o);
 
 }  // namespace asip

@@ -32,6 +32,17 @@ struct ClusterInfo {
   std::vector<int> viewpoints;  ///< viewpoint ids in visiting order
 };
 
+/// One flight of a plan split to fit a battery: from a take-off or landing point through some
+/// viewpoints and down at a landing point (global/sorties.h).
+struct Sortie {
+  int id = 0;                   ///< rank in flying order, from 0
+  Vec3 home = Vec3::Zero();     ///< take-off position [m]
+  Vec3 land = Vec3::Zero();     ///< landing position, the next sortie's take-off [m]
+  std::vector<int> viewpoints;  ///< viewpoint ids in flying order
+  std::vector<Vec3> path;       ///< home, the viewpoints and the legs between them, land [m]
+  double flight_time_s = 0.0;   ///< the stop-mode flight-time estimate of path [s]
+};
+
 /// A global plan: viewpoints in visiting order and the polyline flown through them.
 struct Plan {
   std::string method = "unknown";
@@ -39,7 +50,8 @@ struct Plan {
   std::vector<SegmentInfo> segments;
   std::vector<ClusterInfo> clusters;
   std::vector<Viewpoint> viewpoints;
-  std::vector<Vec3> path;  ///< empty: the viewpoints in order
+  std::vector<Vec3> path;       ///< empty: the viewpoints in order
+  std::vector<Sortie> sorties;  ///< empty: one flight along path
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
 };
 

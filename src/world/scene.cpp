@@ -65,6 +65,9 @@ void CheckAllCoordinates(const Scene& scene, double limit) {
     CheckCoordinates(scene.obstacles[i].max, Idx("obstacles", i) + ".max", limit);
   }
   if (scene.has_start) CheckCoordinates(scene.start, "start", limit);
+  for (size_t i = 0; i < scene.landing_points.size(); ++i) {
+    CheckCoordinates(scene.landing_points[i], Idx("landing_points", i), limit);
+  }
 }
 
 // Throws unless 0 < wall_height <= the limit.
@@ -98,6 +101,11 @@ void CheckSizes(const Scene& scene, const SceneLimits& limits) {
   if (scene.obstacles.size() > static_cast<size_t>(limits.max_obstacles)) {
     throw SceneError("obstacles", fmt::format("{} obstacles exceed the limit of {}",
                                               scene.obstacles.size(), limits.max_obstacles));
+  }
+  if (scene.landing_points.size() > static_cast<size_t>(limits.max_landing_points)) {
+    throw SceneError("landing_points",
+                     fmt::format("{} landing points exceed the limit of {}",
+                                 scene.landing_points.size(), limits.max_landing_points));
   }
 }
 
@@ -156,18 +164,29 @@ void CheckObstacles(const Scene& scene) {
   }
 }
 
-// Throws unless the scene's start is in free space and between floor and wall top.
-void CheckStart(const Scene& scene) {
-  const Solids solids(scene);
-  const Vec2 s = Xy(scene.start);
+// Throws unless the point p (the start, a landing point; JSON path `path`) is in free space
+// and between floor and wall top.
+void CheckFreePoint(const Scene& scene, const Solids& solids, const Vec3& p,
+                    const std::string& path) {
+  const Vec2 s = Xy(p);
   if (solids.InsideSolid(s)) {
     const int w = solids.WallContaining(s);
-    throw SceneError("start", w >= 0 ? fmt::format("not in free space (inside walls[{}])", w)
-                                     : std::string("not in free space (outside the boundary)"));
+    throw SceneError(path, w >= 0 ? fmt::format("not in free space (inside walls[{}])", w)
+                                  : std::string("not in free space (outside the boundary)"));
   }
-  if (scene.start.z() < 0 || scene.start.z() > scene.wall_height) {
-    throw SceneError("start", fmt::format("z = {} is outside [0, wall_height = {}]",
-                                          scene.start.z(), scene.wall_height));
+  if (p.z() < 0 || p.z() > scene.wall_height) {
+    throw SceneError(
+        path, fmt::format("z = {} is outside [0, wall_height = {}]", p.z(), scene.wall_height));
+  }
+}
+
+// Throws unless the start and every landing point are free points (CheckFreePoint).
+void CheckStartAndLandings(const Scene& scene) {
+  if (!scene.has_start && scene.landing_points.empty()) return;
+  const Solids solids(scene);
+  if (scene.has_start) CheckFreePoint(scene, solids, scene.start, "start");
+  for (size_t i = 0; i < scene.landing_points.size(); ++i) {
+    CheckFreePoint(scene, solids, scene.landing_points[i], Idx("landing_points", i));
   }
 }
 
@@ -184,7 +203,7 @@ void ValidateScene(const Scene& scene, const SceneLimits& limits) {
     CheckWall(scene.walls[w], Idx("walls", w), boundary);
   }
   CheckObstacles(scene);
-  if (scene.has_start) CheckStart(scene);
+  CheckStartAndLandings(scene);
   ValidateDefects(scene, limits);
 }
 

@@ -33,6 +33,7 @@ struct SceneLimits {
   int max_points = 1000000;            ///< total polyline points
   int max_obstacles = 100000;          ///< obstacle boxes
   int max_defects = 100000;            ///< cracks in `defects`
+  int max_landing_points = 64;         ///< `landing_points` (the sortie split is quadratic in them)
   double max_wall_height_m = 100.0;    ///< m, wall_height (target cells grow with it)
   double max_abs_coord_m = 1e6;        ///< largest |coordinate| of any point, box or start, m
                                        ///< (beyond it doubles keep no millimetres)
@@ -57,6 +58,8 @@ struct Scene {
   Vec3 start = Vec3::Zero();   ///< take-off position, m
   bool has_start = false;      ///< false: DefaultStart() is used
   std::vector<Crack> defects;  ///< the truth of the inspection product: never read by planners
+  /// Where a sortie may land for a battery swap besides the take-off point, m.
+  std::vector<Vec3> landing_points;
 };
 
 /// A semantic error in a scene, with the JSON path of the offending element
