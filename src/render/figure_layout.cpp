@@ -83,6 +83,11 @@ Polyline2 Rect(double x, double y, double w, double h) {
 }  // namespace
 
 // Colour ramp for the seen share of a column: red (unseen) -> amber -> green (seen).
+std::string SortieColour(size_t k) {
+  constexpr size_t n = sizeof(kSorties) / sizeof(kSorties[0]);
+  return kSorties[k % n];
+}
+
 std::string SeenColour(double f) {
   if (f >= 0.999) return kSeen;
   if (f <= 0.001) return kUnseen;
@@ -178,9 +183,24 @@ void DrawObstacles(const Scene& scene, const Frame& f, FigureCanvas& c) {
   }
 }
 
-// Planned path, executed trajectory, viewpoints with their yaw arrows.
+// Pen of sortie k's path: solid (dashed under a flown trajectory) in the sortie's colour.
+Pen SortiePen(size_t k, bool flown) {
+  return {SortieColour(k), 1.8, flown ? std::vector<double>{5, 3} : std::vector<double>{}};
+}
+
+// Sorties listed in the legend; the others are summed up in one line.
+constexpr size_t kSortieLegendEntries = 8;
+
+// Planned path (per sortie when the plan has them), executed trajectory, viewpoints with their
+// yaw arrows.
 void DrawFlight(const RenderLayers& layers, double arrow_m, const Frame& f, FigureCanvas& c) {
-  if (layers.plan) {
+  if (layers.plan && !layers.plan->sorties.empty()) {
+    for (size_t k = 0; k < layers.plan->sorties.size(); ++k) {
+      Polyline2 path;
+      for (const Vec3& p : layers.plan->sorties[k].path) path.push_back(Xy(p));
+      c.Polyline(f.P(path), SortiePen(k, layers.trajectory != nullptr));
+    }
+  } else if (layers.plan) {
     Polyline2 path;
     if (!layers.plan->path.empty()) {
       for (const Vec3& p : layers.plan->path) path.push_back(Xy(p));
@@ -204,8 +224,12 @@ void DrawFlight(const RenderLayers& layers, double arrow_m, const Frame& f, Figu
   }
 }
 
-// The start: a cross in a circle.
+// The start: a cross in a circle; landing points: a square.
 void DrawStart(const Scene& scene, const Frame& f, FigureCanvas& c) {
+  for (const Vec3& p : scene.landing_points) {
+    const Vec2 q = f.P(Xy(p));
+    c.Polygon(Rect(q.x() - 5, q.y() - 5, 10, 10), {}, {"#000000", 1.5, {}});
+  }
   const Vec2 s = f.P(Xy(StartOf(scene)));
   const Pen start_pen{"#000000", 2.5, {}};
   Segment(c, s - Vec2(7, 0), s + Vec2(7, 0), start_pen);
@@ -269,11 +293,24 @@ double DrawLegend(const Scene& scene, const RenderLayers& layers, const RenderOp
     c.Circle({lx + 6, ly}, 3, {kViewpointColour, 1.0}, {});
     Arrow(c, {lx + 6, ly}, {lx + 24, ly}, kViewpointColour, 1.2);
     label("viewpoint and yaw");
-    line_entry(PlanPen(layers.trajectory != nullptr), "planned path");
+    const std::vector<Sortie>& sorties = layers.plan->sorties;
+    if (sorties.empty()) line_entry(PlanPen(layers.trajectory != nullptr), "planned path");
+    for (size_t k = 0; k < std::min(sorties.size(), kSortieLegendEntries); ++k) {
+      line_entry(SortiePen(k, layers.trajectory != nullptr),
+                 fmt::format("sortie {}: {} viewpoints, {:.0f} s", k + 1,
+                             sorties[k].viewpoints.size(), sorties[k].flight_time_s));
+    }
+    if (sorties.size() > kSortieLegendEntries) {
+      label(fmt::format("... {} sorties in all", sorties.size()));
+    }
   }
   if (layers.trajectory) line_entry({kTrajectory, 2, {}}, "flown trajectory");
   c.Circle({lx + 13, ly}, 5, {}, {"#000000", 1.5, {}});
   label("start");
+  if (!scene.landing_points.empty()) {
+    c.Polygon(Rect(lx + 8, ly - 5, 10, 10), {}, {"#000000", 1.5, {}});
+    label("landing point");
+  }
   ly += 10;
   for (const std::string& note : options.notes) {
     c.Text({lx, ly}, note, {});

@@ -79,6 +79,9 @@ inline constexpr const char* kObstacleEdge = "#b35c00";
 inline constexpr const char* kViewpoint = "#1f4e9c";
 inline constexpr const char* kTrajectory = "#2ca02c";    ///< the flown path, or the plan's path
 inline constexpr const char* kPlannedFlown = "#7aa6c2";  ///< the plan's path under a flight
+/// Sortie paths, in flying order (repeating after the last).
+inline constexpr const char* kSorties[] = {"#1f77b4", "#ff7f0e", "#9467bd", "#8c564b",
+                                           "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
 /// Per GsdBand (fine, within, near, coarse, too coarse, unseen).
 inline constexpr const char* kGsdBands[] = {"#1a9850", "#91cf60", "#fee08b",
                                             "#fc8d59", "#d73027", "#7b3294"};
@@ -91,6 +94,9 @@ std::vector<std::string> GsdBandLabels(double reference_mm);
 /// the 90th percentile of their best GSD, nearest rank, unseen cells counted as the largest.
 GsdBand ColumnGsdBand(const std::vector<float>& gsd_mm, size_t column, int rows,
                       double reference_mm);
+
+/// Colour of sortie k's path (from 0): figure_colours::kSorties in turn.
+std::string SortieColour(size_t k);
 
 /// Colour of a target face whose cells are seen in the share f in [0, 1]: seen (f = 1),
 /// over half, under half, unseen (f = 0).

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "formats/json_util.h"
 #include "testing/errors.h"
 #include "testing/files.h"
 
@@ -52,6 +53,33 @@ TEST(PlanJson, TheOtherKindOfFileIsRefused) {
             dir.File("p.json") + ": format: a plan file, expected a run (asip-run/1)");
   EXPECT_EQ(test::OneLineErrorText<InputError>([&] { LoadPlan(dir.File("r.json")); }),
             dir.File("r.json") + ": format: a run file, expected a plan (asip-plan/1)");
+}
+
+TEST(PlanJson, SortiesRoundTripAndNameKnownViewpoints) {
+  Plan plan = TwoViewpoints();
+  const std::string without = DumpPretty(PlanToJson(plan));
+  EXPECT_EQ(without.find("sorties"), std::string::npos);  // a plan without sorties as before
+  plan.sorties = {{0, Vec3(0, 2, 1), Vec3(4, 2, 1), {1}, {Vec3(0, 2, 1), Vec3(3, 2, 1)}, 4.5},
+                  {1, Vec3(4, 2, 1), Vec3(0, 2, 1), {0}, {Vec3(4, 2, 1), Vec3(1, 2, 1)}, 5.5}};
+  const nlohmann::ordered_json j = PlanToJson(plan);
+  const Plan back = PlanFromJson(j);
+  ASSERT_EQ(back.sorties.size(), 2u);
+  EXPECT_EQ(back.sorties[1].home, Vec3(4, 2, 1));
+  EXPECT_EQ(back.sorties[1].land, Vec3(0, 2, 1));
+  EXPECT_EQ(back.sorties[0].viewpoints, std::vector<int>{1});
+  EXPECT_EQ(back.sorties[1].path.back(), Vec3(1, 2, 1));
+  EXPECT_EQ(back.sorties[1].flight_time_s, 5.5);
+  EXPECT_EQ(PlanToJson(back), j);
+  nlohmann::ordered_json bad = j;
+  bad["sorties"][1]["viewpoints"][0] = 7;
+  EXPECT_EQ(
+      test::OneLineErrorText<InputError>([&] { PlanOrRunFromJsonText(bad.dump(), "p.json"); }),
+      "p.json: sorties[1].viewpoints[0]: no viewpoint has id 7");
+  bad = j;
+  bad["sorties"][0].erase("land");
+  EXPECT_EQ(
+      test::OneLineErrorText<InputError>([&] { PlanOrRunFromJsonText(bad.dump(), "p.json"); }),
+      "p.json: sorties[0].land: missing required key");
 }
 
 }  // namespace

@@ -51,6 +51,14 @@ TEST(SceneJson, RoundTripsThroughTheWriter) {
   const Scene t = SceneFromJsonText(text, "t.json");
   EXPECT_EQ(SceneToJsonText(t), text);
   EXPECT_EQ(t.walls[0].points[2], Vec2(12, 9));
+  EXPECT_EQ(text.find("landing_points"), std::string::npos);  // written only when given
+  const Scene l =
+      SceneFromJsonText(Edit("\"start\": [1.0, 1.0, 1.0]",
+                             "\"start\": [1.0, 1.0, 1.0], \"landing_points\": [[2, 2, 1]]"),
+                        "l.json");
+  ASSERT_EQ(l.landing_points.size(), 1u);
+  EXPECT_EQ(l.landing_points[0], Vec3(2, 2, 1));
+  EXPECT_EQ(SceneFromJsonText(SceneToJsonText(l), "m.json").landing_points, l.landing_points);
 }
 
 TEST(SceneJson, BadInputMessages) {
@@ -98,6 +106,17 @@ TEST(SceneJson, BadInputMessages) {
        "s.json: walls[1].points: polygon has 2 distinct points, needs at least 3"},
       {Edit("\"walls\": [", "\"walls\": {\"a\": 1}, \"x\": ["),
        "s.json: walls: expected an array, got an object"},
+      {Edit("\"start\": [1.0, 1.0, 1.0]", "\"start\": [1.0, 1.0, 1.0], \"landing_points\": {}"),
+       "s.json: landing_points: expected an array, got an object"},
+      {Edit("\"start\": [1.0, 1.0, 1.0]",
+            "\"start\": [1.0, 1.0, 1.0], \"landing_points\": [[2, 2, 1], [20.5, 10.5, 1]]"),
+       "s.json: landing_points[1]: not in free space (inside walls[1])"},
+      {Edit("\"start\": [1.0, 1.0, 1.0]",
+            "\"start\": [1.0, 1.0, 1.0], \"landing_points\": [[2, 2, 4]]"),
+       "s.json: landing_points[0]: z = 4 is outside [0, wall_height = 3]"},
+      {Edit("\"start\": [1.0, 1.0, 1.0]",
+            "\"start\": [1.0, 1.0, 1.0], \"landing_points\": [[2, 2]]"),
+       "s.json: landing_points[0]: expected [x, y, z]"},
   };
   for (const auto& [text, expected] : cases) EXPECT_EQ(ErrorOf(text), expected);
 }
