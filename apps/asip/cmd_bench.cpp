@@ -36,7 +36,8 @@ void AddBenchGlobal(CLI::App& bench) {
     std::string configs, methods, json, config;
     GlobalBenchOptions o;
     bool quiet = false, plan_gsd = false;
-    double overlap = -1.0;  // < 0: not given
+    double overlap = -1.0;                       // < 0: not given
+    double max_flight_s = -1.0, reserve = -1.0;  // < 0: not given
   };
   auto a = std::make_shared<Args>();
   a->configs = FormatConfigList(a->o.configs);
@@ -59,6 +60,13 @@ void AddBenchGlobal(CLI::App& bench) {
          "--overlap", a->overlap,
          "With --plan-gsd: footprint overlap along the wall and between rows (default 0.2)")
       ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--max-flight-s", a->max_flight_s,
+                  "Split every plan into sorties of at most this flight time, s (as asip plan "
+                  "--max-flight-s): a table of their count and total against the single flight")
+      ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--reserve", a->reserve,
+                  "With --max-flight-s: share kept in reserve (default 0.2)")
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--json", a->json, "Also write the figures as JSON (SPEC section 7)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
@@ -73,6 +81,11 @@ void AddBenchGlobal(CLI::App& bench) {
     }
     o.plan = LoadPlanOptions(a->config);
     if (a->overlap >= 0 && !a->plan_gsd) throw InputError("--overlap: needs --plan-gsd");
+    if (a->max_flight_s >= 0) o.plan.common.sorties.max_flight_s = a->max_flight_s;
+    if (a->reserve >= 0) o.plan.common.sorties.reserve = a->reserve;
+    if (a->reserve >= 0 && o.plan.common.sorties.max_flight_s <= 0) {
+      throw InputError("--reserve: needs --max-flight-s");
+    }
     if (a->plan_gsd) {
       if (o.gsd_mm <= 0) throw InputError("--plan-gsd: needs --gsd-mm above 0");
       o.plan.common.gsd.gsd_mm = o.gsd_mm;

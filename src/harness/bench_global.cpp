@@ -80,6 +80,10 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
                             m.gsd.median_mm,
                             area_at_gsd > 0 ? m.flight_time_s / area_at_gsd : 0.0,
                             m.gsd.histogram};
+        if (plan.metrics.contains("sorties")) {
+          s.sorties = plan.metrics["sorties"]["count"].get<int>();
+          s.sorties_flight_time_s = plan.metrics["sorties"]["flight_time_s"].get<double>();
+        }
         report.samples.push_back(s);
         if (progress) progress(++done, total, s);
       }
@@ -87,6 +91,7 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
     for (const std::string& method : methods) {
       std::vector<double> cov, len, dyaw, t, nv, ft, cg, inc, gm, spm;
       std::vector<GsdHistogram> hist;
+      std::vector<double> sorties, sortie_ratio;
       for (const auto& s : report.samples) {
         if (s.config != config || s.method != method) continue;
         cov.push_back(s.coverage);
@@ -100,6 +105,8 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
         gm.push_back(s.gsd_median_mm);
         spm.push_back(s.s_per_m2_at_gsd);
         hist.push_back(s.gsd_histogram);
+        sorties.push_back(s.sorties);
+        sortie_ratio.push_back(s.flight_time_s > 0 ? s.sorties_flight_time_s / s.flight_time_s : 0);
       }
       GlobalBenchRow r;
       r.config = config;
@@ -117,6 +124,10 @@ GlobalBenchReport RunGlobalBench(const GlobalBenchOptions& o, const BenchProgres
       r.gsd_median_mm_mean = MeanStd(gm).first;
       r.s_per_m2_at_gsd_mean = MeanStd(spm).first;
       r.gsd_histogram = MeanGsdHistogram(hist);
+      r.sorties_mean = MeanStd(sorties).first;
+      r.sortie_ratio_mean = MeanStd(sortie_ratio).first;
+      r.sortie_ratio_max =
+          sortie_ratio.empty() ? 0.0 : *std::max_element(sortie_ratio.begin(), sortie_ratio.end());
       report.rows.push_back(r);
     }
     SetBaselineRatios(config, &report.rows);

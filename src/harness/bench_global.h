@@ -28,12 +28,14 @@ struct GlobalBenchSample {
   std::string method;
   double coverage = 0.0, length_m = 0.0, dyaw_rad = 0.0, plan_time_s = 0.0;
   int n_viewpoints = 0;
-  double flight_time_s = 0.0;       ///< SPEC section 4, stop mode [s]
-  double coverage_at_gsd = 0.0;     ///< coverage at GSD <= gsd_mm
-  double mean_incidence_deg = 0.0;  ///< best views of the cells covered at that GSD [deg]
-  double gsd_median_mm = 0.0;       ///< median best-view GSD of the seen cells [mm/px]
-  double s_per_m2_at_gsd = 0.0;     ///< flight time per m^2 covered at that GSD [s/m^2]
-  GsdHistogram gsd_histogram;       ///< best-view GSD of the target cells
+  double flight_time_s = 0.0;          ///< SPEC section 4, stop mode [s]
+  double coverage_at_gsd = 0.0;        ///< coverage at GSD <= gsd_mm
+  double mean_incidence_deg = 0.0;     ///< best views of the cells covered at that GSD [deg]
+  double gsd_median_mm = 0.0;          ///< median best-view GSD of the seen cells [mm/px]
+  double s_per_m2_at_gsd = 0.0;        ///< flight time per m^2 covered at that GSD [s/m^2]
+  GsdHistogram gsd_histogram;          ///< best-view GSD of the target cells
+  int sorties = 0;                     ///< with plan.common.sorties on: sorties of the split
+  double sorties_flight_time_s = 0.0;  ///< their total flight time, returns included [s]
 };
 
 struct GlobalBenchRow {
@@ -50,6 +52,9 @@ struct GlobalBenchRow {
   /// Ratios of the means to the better baseline's in the config (the lower of fc-style and
   /// hcpp-style for each figure); 0 when neither baseline was run.
   double flight_time_ratio = 0, dyaw_ratio = 0, length_ratio = 0;
+  /// With sorties: mean count, and the mean and largest ratio of the sorties' total flight
+  /// time to the single flight's (both the plan's estimate).
+  double sorties_mean = 0, sortie_ratio_mean = 0, sortie_ratio_max = 0;
 };
 
 struct GlobalBenchReport {

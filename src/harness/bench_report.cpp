@@ -48,6 +48,16 @@ void PrintGlobalBenchTable(const GlobalBenchReport& report, double gsd_mm, std::
         r.mean_incidence_deg_mean, r.s_per_m2_at_gsd_mean, r.flight_time_ratio, r.dyaw_ratio,
         r.length_ratio, r.plan_time_s_mean, r.plan_time_s_max, r.viewpoints_mean);
   }
+  // With sorties (a split in every plan), their count and total against the single flight.
+  bool any_sorties = false;
+  for (const GlobalBenchSample& s : report.samples) any_sorties = any_sorties || s.sorties > 0;
+  if (!any_sorties) return;
+  out << fmt::format("\n{:<7} {:<11} {:>8}  {:>13}  {:>12}\n", "config", "method", "sorties",
+                     "sorties/single", "max ratio");
+  for (const GlobalBenchRow& r : report.rows) {
+    out << fmt::format("{:<7} {:<11} {:>8.2f}  {:>14.3f}  {:>12.3f}\n", r.config, r.method,
+                       r.sorties_mean, r.sortie_ratio_mean, r.sortie_ratio_max);
+  }
 }
 
 nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
@@ -77,6 +87,11 @@ nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
                     {"flight_time_ratio", r.flight_time_ratio},
                     {"dyaw_ratio", r.dyaw_ratio},
                     {"length_ratio", r.length_ratio}});
+    if (o.plan.common.sorties.max_flight_s > 0) {
+      rows.back()["sorties_mean"] = r.sorties_mean;
+      rows.back()["sortie_ratio_mean"] = r.sortie_ratio_mean;
+      rows.back()["sortie_ratio_max"] = r.sortie_ratio_max;
+    }
   }
   nlohmann::ordered_json samples = nlohmann::ordered_json::array();
   for (const GlobalBenchSample& s : report.samples) {
@@ -94,6 +109,10 @@ nlohmann::ordered_json GlobalBenchToJson(const GlobalBenchReport& report,
                        {"gsd_median_mm", s.gsd_median_mm},
                        {"flight_s_per_m2_at_gsd", s.s_per_m2_at_gsd},
                        {"gsd_histogram", GsdHistogramToJson(s.gsd_histogram)}});
+    if (o.plan.common.sorties.max_flight_s > 0) {
+      samples.back()["sorties"] = s.sorties;
+      samples.back()["sorties_flight_time_s"] = s.sorties_flight_time_s;
+    }
   }
   return {{"machine", MachineInfo()},
           {"settings",
