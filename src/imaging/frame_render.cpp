@@ -23,23 +23,51 @@ double LatticeValue(int64_t ix, int64_t iy, uint64_t salt) {
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-// Smooth value noise in [0, 1) on the unit lattice.
-double ValueNoise(double x, double y, uint64_t salt) {
-  const double fx = std::floor(x), fy = std::floor(y);
-  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
+// The lattice values of the last cell each texture octave looked up. Neighbouring pixels
+// mostly fall into the same cell (the finest default octave is 5 cm, a pixel a few mm), so the
+// renderer hashes a cell's corners once instead of at every pixel; the values are the same.
+struct LatticeCache {
+  struct Cell {
+    int64_t ix = 0, iy = 0;
+    uint64_t salt = 0;
+    bool valid = false;
+    double a = 0, b = 0, c = 0, d = 0;  // corners (ix, iy), (ix+1, iy), (ix, iy+1), (ix+1, iy+1)
+  };
+  Cell octave[8];
+};
+
+// floor(x) as an integer, inline (std::floor is a library call without SSE4.1); |x| < 2^62.
+int64_t FloorToInt(double x) {
+  const int64_t i = static_cast<int64_t>(x);
+  return x < static_cast<double>(i) ? i - 1 : i;
+}
+
+// Smooth value noise in [0, 1) on the unit lattice; `cell` caches the corner values.
+double ValueNoise(double x, double y, uint64_t salt, LatticeCache::Cell* cell) {
+  const int64_t ix = FloorToInt(x), iy = FloorToInt(y);
+  const double fx = static_cast<double>(ix), fy = static_cast<double>(iy);
+  if (!cell->valid || cell->ix != ix || cell->iy != iy || cell->salt != salt) {
+    *cell = {ix,
+             iy,
+             salt,
+             true,
+             LatticeValue(ix, iy, salt),
+             LatticeValue(ix + 1, iy, salt),
+             LatticeValue(ix, iy + 1, salt),
+             LatticeValue(ix + 1, iy + 1, salt)};
+  }
   double u = x - fx, v = y - fy;
   u = u * u * (3 - 2 * u);
   v = v * v * (3 - 2 * v);
-  const double a = LatticeValue(ix, iy, salt), b = LatticeValue(ix + 1, iy, salt);
-  const double c = LatticeValue(ix, iy + 1, salt), d = LatticeValue(ix + 1, iy + 1, salt);
+  const double a = cell->a, b = cell->b, c = cell->c, d = cell->d;
   return (a + (b - a) * u) + ((c + (d - c) * u) - (a + (b - a) * u)) * v;
 }
 
 // Concrete reflectance at surface coordinates (m): fractal value noise around the mean.
-double Concrete(const RenderOptions& o, double x, double y, uint64_t salt) {
+double Concrete(const RenderOptions& o, double x, double y, uint64_t salt, LatticeCache* cache) {
   double sum = 0.0, amp = 1.0, norm = 0.0, freq = 1.0 / o.texture_scale_m;
   for (int i = 0; i < o.texture_octaves; ++i) {
-    sum += amp * (ValueNoise(x * freq, y * freq, salt + i) - 0.5);
+    sum += amp * (ValueNoise(x * freq, y * freq, salt + i, &cache->octave[i]) - 0.5);
     norm += amp;
     amp *= 0.5;
     freq *= 2.0;
@@ -55,21 +83,32 @@ double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - a - s * e).norm();
 }
 
-// Share of a pixel of footprint g (m) covered by the cracks of a face at face point p: the
-// overlap of [d - g/2, d + g/2] with the crack's [-w/2, w/2] over g (a box filter across it).
-double CrackCoverage(const std::vector<CrackSegment>& segs, const Vec2& p, double g) {
-  double cov = 0.0;
-  for (const CrackSegment& s : segs) {
-    const double r = s.half_width + 0.5 * g;
-    if (p.x() < s.lo.x() - r || p.x() > s.hi.x() + r || p.y() < s.lo.y() - r ||
-        p.y() > s.hi.y() + r) {
-      continue;
-    }
-    const double d = SegmentDistance(p, s.a, s.b);
-    const double overlap =
-        std::min(d + 0.5 * g, s.half_width) - std::max(d - 0.5 * g, -s.half_width);
-    cov = std::max(cov, std::clamp(overlap / g, 0.0, 1.0));
+// Share of a pixel of footprint g (m) covered by crack segment s at face point p: the overlap
+// of [d - g/2, d + g/2] with the crack's [-w/2, w/2] over g (a box filter across it).
+double SegmentCoverage(const CrackSegment& s, const Vec2& p, double g) {
+  const double r = s.half_width + 0.5 * g;
+  if (p.x() < s.lo.x() - r || p.x() > s.hi.x() + r || p.y() < s.lo.y() - r ||
+      p.y() > s.hi.y() + r) {
+    return 0.0;
   }
+  const double d = SegmentDistance(p, s.a, s.b);
+  const double overlap = std::min(d + 0.5 * g, s.half_width) - std::max(d - 0.5 * g, -s.half_width);
+  return std::clamp(overlap / g, 0.0, 1.0);
+}
+
+// Share of the pixel covered by the face's cracks (the most covering segment). The grid lists
+// every segment that can reach p while half the footprint is within its reach; a coarser pixel
+// tests them all.
+double CrackCoverage(const std::vector<CrackSegment>& segs, const CrackGrid& grid, const Vec2& p,
+                     double g) {
+  double cov = 0.0;
+  if (0.5 * g <= CrackGrid::kReachM) {
+    const std::vector<int>* near = grid.Near(p);
+    if (near == nullptr) return 0.0;
+    for (int i : *near) cov = std::max(cov, SegmentCoverage(segs[i], p, g));
+    return cov;
+  }
+  for (const CrackSegment& s : segs) cov = std::max(cov, SegmentCoverage(s, p, g));
   return cov;
 }
 
@@ -89,7 +128,7 @@ double Light(const RenderOptions& o, double range, double cos_inc) {
 
 void ShadePixel(const RenderWorld& world, const RenderOptions& o, const CameraPose& pose,
                 const Vec3& d, double fx, double exposure, const SurfaceHit& hit, uint64_t noise,
-                uint8_t* rgb) {
+                LatticeCache* cache, uint8_t* rgb) {
   const Vec3 q = pose.p + hit.t * d;
   const double dn = d.norm();
   const double range = hit.t * dn;
@@ -100,23 +139,26 @@ void ShadePixel(const RenderWorld& world, const RenderOptions& o, const CameraPo
   if (face >= 0) {
     const Face& f = world.faces()[face];
     const Vec2 sz((Xy(q) - f.a).dot((f.b - f.a).normalized()), q.z());
-    refl = Concrete(o, sz.x(), sz.y(), 1000 + 16 * face);
+    refl = Concrete(o, sz.x(), sz.y(), 1000 + 16 * face, cache);
     const auto& cracks = world.cracks(face);
     if (!cracks.empty()) {
-      refl *= 1.0 - o.crack_darkness * CrackCoverage(cracks, sz, range / fx);
+      refl *=
+          1.0 - o.crack_darkness * CrackCoverage(cracks, world.crack_grid(face), sz, range / fx);
     }
   } else if (hit.surface == kSurfaceFloor || hit.surface == kSurfaceCeiling) {
-    refl = Concrete(o, q.x(), q.y(), hit.surface) * (hit.surface == kSurfaceFloor ? 0.8 : 1.1);
+    refl =
+        Concrete(o, q.x(), q.y(), hit.surface, cache) * (hit.surface == kSurfaceFloor ? 0.8 : 1.1);
   } else if (hit.surface == kSurfaceObstacle) {
-    refl = Concrete(o, q.x() + q.y(), q.z(), 7) * 0.7;
+    refl = Concrete(o, q.x() + q.y(), q.z(), 7, cache) * 0.7;
     tint = Vec3(0.75, 0.85, 1.05);
   } else {
-    refl = Concrete(o, q.x() + q.y(), q.z(), 11);
+    refl = Concrete(o, q.x() + q.y(), q.z(), 11, cache);
   }
   const double grey =
       255.0 * exposure * refl * Light(o, range, cos_inc) + o.noise_std * HashGaussian(noise);
   for (int c = 0; c < 3; ++c) {
-    rgb[c] = static_cast<uint8_t>(std::clamp(std::lround(grey * tint[c]), 0l, 255l));
+    // Rounded to the nearest level (halves up), clamped to [0, 255].
+    rgb[c] = static_cast<uint8_t>(std::clamp(grey * tint[c], 0.0, 255.0) + 0.5);
   }
 }
 
@@ -172,6 +214,7 @@ Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPos
   const uint64_t stream = Mix(options.seed ^ Mix(static_cast<uint64_t>(index)));
   const Eigen::Matrix3d r = OpticalToWorldRotation(pose);
   ColumnHits col;
+  LatticeCache cache;
   // Auto exposure: the centre pixel's surface, of mean albedo, at exposure_level.
   const Vec3 dc = r * Vec3(0.0, 0.0, 1.0);
   world.CastColumn(Xy(pose.p), Xy(dc), &col);
@@ -193,7 +236,8 @@ Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPos
       if (hit.surface == kSurfaceNone) continue;
       fr.depth[px] = static_cast<float>(hit.t);
       fr.surface[px] = hit.surface;
-      ShadePixel(world, options, pose, d, k.fx, exposure, hit, Mix(stream ^ px), &fr.rgb[3 * px]);
+      ShadePixel(world, options, pose, d, k.fx, exposure, hit, Mix(stream ^ px), &cache,
+                 &fr.rgb[3 * px]);
     }
   }
   return fr;

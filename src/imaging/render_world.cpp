@@ -21,7 +21,41 @@ double CrossSegment(const Vec2& o, const Vec2& d, const Vec2& a, const Vec2& b) 
   return (s >= 0.0 && s <= 1.0) ? t : -1.0;
 }
 
+// The grid over the segments' boxes grown by the reach (empty without segments).
+CrackGrid MakeCrackGrid(const std::vector<CrackSegment>& segs) {
+  CrackGrid g;
+  if (segs.empty()) return g;
+  const double reach = CrackGrid::kReachM;
+  Vec2 lo = segs[0].lo, hi = segs[0].hi;
+  for (const CrackSegment& s : segs) {
+    lo = lo.cwiseMin(s.lo - Vec2::Constant(s.half_width));
+    hi = hi.cwiseMax(s.hi + Vec2::Constant(s.half_width));
+  }
+  g.origin = lo - Vec2::Constant(reach);
+  g.nx = static_cast<int>((hi.x() + reach - g.origin.x()) / CrackGrid::kCellM) + 1;
+  g.ny = static_cast<int>((hi.y() + reach - g.origin.y()) / CrackGrid::kCellM) + 1;
+  g.cells.resize(static_cast<size_t>(g.nx) * g.ny);
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const double grow = segs[i].half_width + reach;
+    const Vec2 a = (segs[i].lo - Vec2::Constant(grow) - g.origin) / CrackGrid::kCellM;
+    const Vec2 b = (segs[i].hi + Vec2::Constant(grow) - g.origin) / CrackGrid::kCellM;
+    for (int y = std::max(0, static_cast<int>(a.y())); y <= std::min(g.ny - 1, int(b.y())); ++y) {
+      for (int x = std::max(0, static_cast<int>(a.x())); x <= std::min(g.nx - 1, int(b.x())); ++x) {
+        g.cells[static_cast<size_t>(y) * g.nx + x].push_back(static_cast<int>(i));
+      }
+    }
+  }
+  return g;
+}
+
 }  // namespace
+
+const std::vector<int>* CrackGrid::Near(const Vec2& p) const {
+  if (cells.empty()) return nullptr;
+  const double x = (p.x() - origin.x()) / kCellM, y = (p.y() - origin.y()) / kCellM;
+  if (!(x >= 0 && y >= 0 && x < nx && y < ny)) return nullptr;
+  return &cells[static_cast<size_t>(y) * nx + static_cast<size_t>(x)];
+}
 
 RenderWorld::RenderWorld(const Scene& scene)
     : boxes_(scene.obstacles), wall_height_(scene.wall_height) {
@@ -59,6 +93,7 @@ RenderWorld::RenderWorld(const Scene& scene)
       cracks_[f].push_back(s);
     }
   }
+  for (const auto& segs : cracks_) crack_grids_.push_back(MakeCrackGrid(segs));
 }
 
 void RenderWorld::CastColumn(const Vec2& o, const Vec2& d, ColumnHits* out) const {

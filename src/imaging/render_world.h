@@ -31,6 +31,19 @@ struct CrackSegment {
   Vec2 lo, hi;              ///< bounding box, m
 };
 
+/// The crack segments of one face bucketed on a grid of its face coordinates: each cell lists
+/// the segments whose bounding box, grown by the grid's reach, overlaps it. A pixel looks up
+/// its cell instead of testing every segment of the face.
+struct CrackGrid {
+  static constexpr double kCellM = 0.1;    ///< cell side, m
+  static constexpr double kReachM = 0.05;  ///< a segment is listed this far around its box, m
+  Vec2 origin = Vec2::Zero();
+  int nx = 0, ny = 0;
+  std::vector<std::vector<int>> cells;  // row-major, indices into the face's segments
+  /// Segments listed for face point p; nullptr when p is outside the grid (no segment near).
+  const std::vector<int>* Near(const Vec2& p) const;
+};
+
 /// One edge of the solids, extruded to wall height.
 struct RenderEdge {
   Vec2 a, b;
@@ -69,6 +82,8 @@ class RenderWorld {
   double wall_height() const { return wall_height_; }
   /// Crack segments of target face f.
   const std::vector<CrackSegment>& cracks(int f) const { return cracks_[f]; }
+  /// The grid of target face f's crack segments.
+  const CrackGrid& crack_grid(int f) const { return crack_grids_[f]; }
 
   /// Horizontal stage from origin o (x, y) along d (x, y), both in the world frame.
   void CastColumn(const Vec2& o, const Vec2& d, ColumnHits* out) const;
@@ -81,6 +96,7 @@ class RenderWorld {
   std::vector<Box> boxes_;
   double wall_height_ = 3.0;
   std::vector<std::vector<CrackSegment>> cracks_;  // per face
+  std::vector<CrackGrid> crack_grids_;             // per face
 };
 
 }  // namespace asip
