@@ -31,10 +31,14 @@ cv::Mat SearchMask(const std::vector<int>& regions, int w, int h, const Detector
       labels.at<float>(i / w, i % w) = (r > 0 && count[r] >= o.min_region_px) ? r : 0.0f;
     }
   }
+  // The smallest and largest label within region_erode_px: they differ near a border. Both
+  // get their own buffers (eroding into a shallow copy of labels would erode labels itself).
   cv::Mat lo = labels, hi = labels;
   if (o.region_erode_px > 0) {
     const cv::Mat k = cv::getStructuringElement(
         cv::MORPH_RECT, cv::Size(2 * o.region_erode_px + 1, 2 * o.region_erode_px + 1));
+    lo = cv::Mat();
+    hi = cv::Mat();
     cv::erode(labels, lo, k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
     cv::dilate(labels, hi, k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   }

@@ -29,8 +29,10 @@ struct DetectorOptions {
   double max_width_px = 12.0;          ///< widest mean width kept (area / length), px
   double simplify_px = 1.0;            ///< Douglas-Peucker tolerance of the polylines, px
   double crack_absorption = 0.8;       ///< light a crack absorbs (width from its darkening)
-  int region_erode_px = 8;             ///< pixels removed along each region's border, px (at
-                                       ///< least half the black-hat kernel: no edge responses)
+  int region_erode_px = 14;            ///< pixels removed along each region's border, px (at
+                                       ///< least the black-hat kernel's diameter less one: the
+                                       ///< closing at a pixel reaches that far, so a surface
+                                       ///< across the border gives no response)
   int min_region_px = 2000;            ///< smallest surface region searched, px
 };
 

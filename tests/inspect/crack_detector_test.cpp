@@ -73,6 +73,39 @@ TEST(CrackDetector, SearchesOnlyInsideRegions) {
   EXPECT_EQ(r.cracks[0].region, 2);
 }
 
+TEST(CrackDetector, LeavesOutEachRegionsBorder) {
+  // The line (x = 199.5..201.5, its blurred response a pixel or two wider) lies in region 2,
+  // x >= border: 16 px beyond region_erode_px it is found; within region_erode_px of the
+  // border it is not searched.
+  const DetectorOptions o;
+  for (int border : {200 - o.region_erode_px + 4, 200 - o.region_erode_px - 8}) {
+    std::vector<int> regions(kW * kH, 1);
+    for (int y = 0; y < kH; ++y) {
+      for (int x = border; x < kW; ++x) regions[y * kW + x] = 2;
+    }
+    const DetectionResult r = DetectCracks(LineImage(2.0), kW, kH, regions, o);
+    EXPECT_EQ(r.cracks.size(), 200 - border > o.region_erode_px ? 1u : 0u) << border;
+  }
+}
+
+TEST(CrackDetector, ADarkeningIntoACornerIsNotACrack) {
+  // A concave corner under the UAV's lamp, as rendered: region 1 darkens towards the corner at
+  // x = 200 (120 down to 50 over 100 px), region 2 beyond it is brighter (90). The black-hat
+  // sees a valley at the corner, up to a kernel's width into region 1; it is not a crack.
+  std::vector<uint8_t> img = LineImage(0, 3);
+  std::vector<int> regions(kW * kH, 1);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const double base = x >= 200 ? 90.0 : 120.0 - 70.0 * std::clamp((x - 100) / 100.0, 0.0, 1.0);
+      img[y * kW + x] = static_cast<uint8_t>(std::lround(base + (img[y * kW + x] - 150.0)));
+      if (x >= 200) regions[y * kW + x] = 2;
+    }
+  }
+  EXPECT_TRUE(DetectCracks(img, kW, kH, regions, DetectorOptions{}).cracks.empty());
+  // The same valley inside one region is found (the test's scene is one a detector can see).
+  EXPECT_FALSE(DetectCracks(img, kW, kH, {}, DetectorOptions{}).cracks.empty());
+}
+
 TEST(CrackDetector, SkeletonPolylinesOfABranch) {
   // A T: a horizontal bar of 41 px and a vertical stem of 20 px below its middle.
   const int w = 60, h = 40;
