@@ -160,10 +160,24 @@ void ReadFaults(const Json& j, FaultOptions* f) {
   Read(s, p, "person_yield_m", 0.0, 100.0, &f->person_yield_m);
 }
 
+// The `battery` section (docs/spec.md section 13.7).
+void ReadBattery(const Json& j, BatteryOptions* b) {
+  if (!j.contains("battery")) return;
+  const Json& s = Section(j, "", "battery");
+  const std::string p = "battery";
+  Read(s, p, "capacity_s", 0.0, 1e6, &b->capacity_s);
+  Read(s, p, "reserve", -1.0, 0.9, &b->reserve);
+  Read(s, p, "climb_factor", 0.0, 10.0, &b->climb_factor);
+  Read(s, p, "home_margin", 1.0, 10.0, &b->home_margin);
+  Read(s, p, "check_hz", 1e-3, 1e3, &b->check_hz);
+  Read(s, p, "swap_s", 0.0, 1e5, &b->swap_s);
+}
+
 // The keys a config may hold: those SimOptionsToJson writes, the faults section included.
 Json KnownKeys() {
   Json known = SimOptionsToJson(SimOptions{});
   known["faults"] = FaultOptionsToJson(FaultOptions{});
+  known["battery"] = BatteryOptionsToJson(BatteryOptions{});
   return known;
 }
 
@@ -250,6 +264,7 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     Read(repair, "repair", "clearance_m", 0.0, 10.0, &o.repair.clearance_m);
     Read(repair, "repair", "ray_margin_m", 0.0, 10.0, &o.repair.ray_margin_m);
     ReadFaults(j, &o.faults);
+    ReadBattery(j, &o.battery);
   } catch (const JsonPathError& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));
   }

@@ -46,6 +46,8 @@ struct Route {
   void Insert(size_t at, const Viewpoint& vp, int plan_index);
 };
 
+class SortieWatch;
+
 /// Where cluster flight ended.
 struct ClusterExit {
   size_t next = 0;        ///< the viewpoint to fly next
@@ -163,6 +165,25 @@ class Flight {
     return std::move(result_);
   }
 
+  /// The battery and the sorties (sortie_flight.h), which must outlive the flight; null: none.
+  void SetSortieWatch(SortieWatch* watch) { sorties_ = watch; }
+  /// Flies to the landing point `land` on a leg searched on the live map, holding the yaw;
+  /// "" when there, else why not (sortie_flight.cpp).
+  std::string FlyHome(const Vec3& land);
+  /// Whether the battery sends the UAV home now (the sortie is abandoned where it is).
+  bool ReturningHome() const;
+  /// Why the mission ends now (a stop of the vehicle, the link watch, a time limit, the
+  /// battery); "" while it goes on.
+  std::string StopReason() {
+    const bool homing = homing_;
+    homing_ = true;  // a call home is no reason to stop
+    std::string stop = TimeLimit();
+    homing_ = homing;
+    return stop;
+  }
+  double time() const { return t_; }  ///< mission time now [s]
+  const std::vector<Visit>& visits() const { return result_.run.visits; }
+
   const Vec3& position() const { return p_; }
   /// The live maps (what the flight has seen so far).
   const LiveMaps& maps() const { return maps_; }
@@ -218,6 +239,9 @@ class Flight {
   // else the reason to stop.
   std::string TimeLimit() {
     if (std::string stop = vehicle_.StopReason(); !stop.empty()) return stop;
+    if (sorties_) {
+      if (std::string stop = BatteryStop(); !stop.empty()) return stop;
+    }
     if (!watch_.stop_reason().empty()) return watch_.stop_reason();
     if (t_ >= o_.limits.max_duration_s) return MissionTimeOut();
     const double wall_limit = o_.limits.max_wall_time_s;
@@ -344,6 +368,11 @@ class Flight {
            std::abs(WrapAngle(yaw_ - vp.yaw)) <= o_.control.yaw_tolerance_rad;
   }
 
+  // The battery (sortie_flight.cpp): one physics step's drain, the way home re-estimated when
+  // due; the reason to stop (a flat battery, a failed way home) or to head home, "" for none.
+  void DrainBattery();
+  std::string BatteryStop() const;
+
   // Cluster flight (cluster_flight.cpp).
   struct Chunk;
   void ExtendChunk(const Route& route, size_t end, Chunk* c) const;
@@ -375,6 +404,7 @@ class Flight {
     ++step_;
     Sync();
     maps_.Update(step_, p_);
+    if (sorties_) DrainBattery();
     if (repair_ && step_ % repair_every_ == 0) {
       repair_->Track(CameraPose{p_, yaw_, 0.0}, maps_.unexplained());
     }
@@ -393,6 +423,7 @@ class Flight {
       ++step_;
       Sync();
       maps_.Update(step_, p_);
+      if (sorties_) DrainBattery();
       if (step_ % record_every_ == 0) Record();
       watch_.Observe(vehicle_.state(), a);
     }
@@ -448,6 +479,8 @@ class Flight {
   size_t progress_first_ = 0, progress_total_ = 0;
   size_t current_ = 0;                               // the viewpoint flown to
   const std::vector<Unreachable>* skips_ = nullptr;  // the mission's skips
+  SortieWatch* sorties_ = nullptr;                   // the battery; null: none
+  bool homing_ = false;                              // flying home: no call to head home
   std::vector<MpcState> last_reference_;             // the last MPC reference (observed)
 };
 

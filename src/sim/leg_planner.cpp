@@ -143,6 +143,14 @@ ClusterPath LegPlanner::PlanCluster(const std::vector<Vec3>& waypoints,
   return out;
 }
 
+std::vector<Vec3> LegPlanner::Guide(const std::vector<Vec3>& waypoints) const {
+  if (waypoints.size() < 2) return waypoints;
+  std::vector<Vec3> guide =
+      BuildGuidePath(waypoints, field_, GuideOptions(options_.guide_margin_m));
+  if (guide.size() < 2) guide = BuildGuidePath(waypoints, field_, GuideOptions(0.0));
+  return guide.size() < 2 ? waypoints : guide;
+}
+
 bool LegPlanner::Connected(const Vec3& from, const Vec3& to) const {
   return BuildGuidePath({from, to}, field_, GuideOptions(0.0)).size() >= 2;
 }

@@ -46,6 +46,10 @@ class LegPlanner {
   /// polyline when the spline still collides, or the waypoints when no guide is found.
   ClusterPath PlanCluster(const std::vector<Vec3>& waypoints, const std::vector<int>& marked);
 
+  /// The guide polyline alone (the grid search, no B-spline) through `waypoints`, or the
+  /// waypoints themselves when it finds none.
+  std::vector<Vec3> Guide(const std::vector<Vec3>& waypoints) const;
+
   /// Whether the grid search finds any path from `from` to `to` that keeps the bare radius.
   bool Connected(const Vec3& from, const Vec3& to) const;
 

@@ -14,6 +14,7 @@
 
 #include "sim/flight.h"
 #include "sim/sim_vehicle.h"
+#include "sim/sortie_flight.h"
 
 namespace asip {
 
@@ -99,6 +100,7 @@ void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   run.metrics["replacements"] = replacements;
   run.metrics["wall_time_s"] = r->wall_time_s;
   if (!r->stop_reason.empty()) run.metrics["stop_reason"] = r->stop_reason;
+  if (r->battery.on) RecordBatteryLog(r->battery, &run.metrics);
 }
 
 }  // namespace
@@ -133,10 +135,47 @@ sim_internal::Route MakeRoute(const Plan& plan, size_t first) {
 
 }  // namespace
 
+namespace sim_internal {
+
+size_t FlyViewpoints(Flight* flight, Route* route, size_t i, size_t* end, size_t first,
+                     std::vector<Unreachable>* unreachable, const SimOptions& options) {
+  size_t& n = *end;
+  const bool clusters = options.control.execution == ExecutionMode::kClusters;
+  while (i < n && !flight->ReturningHome()) {
+    if (clusters) {
+      const ClusterExit x = flight->FlyClusters(route, i, n, unreachable);
+      i = x.next;
+      n = x.end;
+      if (i >= n || flight->ReturningHome()) break;
+      if (!x.handover) continue;
+      flight->NoteHandover();
+    }
+    // A stop-mode leg: along the plan's path, or straight from where cluster flight handed
+    // the viewpoint over (the guide search goes around what blocks it).
+    std::vector<Vec3> leg = {flight->position()};
+    if (clusters) {
+      leg.push_back(route->viewpoints[i].p);
+    } else {
+      leg.insert(leg.end(), route->legs[i].begin(), route->legs[i].end());
+    }
+    const Viewpoint vp = route->viewpoints[i];
+    const std::string reason = flight->FlyLeg(*route, i, leg);
+    if (!reason.empty() && flight->ReturningHome()) break;  // not reached: for the next sortie
+    if (!reason.empty()) unreachable->push_back({vp.id, reason});
+    n += flight->AfterViewpoint(route, vp, reason.empty(), i + 1, n);
+    ++i;
+    if (options.progress) options.progress(i - first, n - first);
+  }
+  return i;
+}
+
+}  // namespace sim_internal
+
 namespace {
 
 // The viewpoints of `plan` flown with `vehicle` (viewpoints [first, n) of the limits): cluster
-// flight with stop-mode legs where it hands a viewpoint over, or stop mode throughout.
+// flight with stop-mode legs where it hands a viewpoint over, or stop mode throughout; sortie
+// by sortie on a battery when the plan has sorties or the options give a battery.
 SimResult Fly(const Scene& reference, const Plan& plan, const SimOptions& options,
               Vehicle* vehicle) {
   sim_internal::Flight flight(reference, options, vehicle);
@@ -147,35 +186,14 @@ SimResult Fly(const Scene& reference, const Plan& plan, const SimOptions& option
     n = std::min(n, first + static_cast<size_t>(options.limits.max_viewpoints));
   }
   sim_internal::Route route = MakeRoute(plan, first);
-  const bool clusters = options.control.execution == ExecutionMode::kClusters;
+  if (std::optional<sim_internal::SortieRoute> sorties =
+          sim_internal::PlanSortieRoute(plan, options, flight.position(), route, first, n)) {
+    return sim_internal::FlySorties(&flight, std::move(*sorties), options);
+  }
   flight.SetProgressRange(first, n - first, &unreachable);
   flight.ExpectRoute(route, first, n);
   if (options.progress) options.progress(0, n - first);
-  size_t i = first;
-  while (i < n) {
-    if (clusters) {
-      const sim_internal::ClusterExit x = flight.FlyClusters(&route, i, n, &unreachable);
-      i = x.next;
-      n = x.end;
-      if (i >= n) break;
-      if (!x.handover) continue;
-      flight.NoteHandover();
-    }
-    // A stop-mode leg: along the plan's path, or straight from where cluster flight handed
-    // the viewpoint over (the guide search goes around what blocks it).
-    std::vector<Vec3> leg = {flight.position()};
-    if (clusters) {
-      leg.push_back(route.viewpoints[i].p);
-    } else {
-      leg.insert(leg.end(), route.legs[i].begin(), route.legs[i].end());
-    }
-    const Viewpoint vp = route.viewpoints[i];
-    const std::string reason = flight.FlyLeg(route, i, leg);
-    if (!reason.empty()) unreachable.push_back({vp.id, reason});
-    n += flight.AfterViewpoint(&route, vp, reason.empty(), i + 1, n);
-    ++i;
-    if (options.progress) options.progress(i - first, n - first);
-  }
+  sim_internal::FlyViewpoints(&flight, &route, first, &n, first, &unreachable, options);
   SimResult r = flight.Finish();
   r.unreachable = std::move(unreachable);
   return r;

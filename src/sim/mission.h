@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/battery.h"
 #include "sim/sim_options.h"
 #include "sim/vehicle.h"
 #include "world/plan.h"
@@ -45,6 +46,7 @@ struct SimResult {
   std::string stop_reason;   ///< why the mission ended early (a landing); "" for none
   int link_holds = 0;        ///< brake-and-hold episodes on stale scans or odometry
   double link_hold_s = 0.0;  ///< time spent in them (holding or landing) [s]
+  BatteryLog battery;        ///< the sorties flown with the battery (off without one)
   /// Least distance from the true UAV position to the walking person [m]; infinity: none.
   double min_person_distance_m = std::numeric_limits<double>::infinity();
 };

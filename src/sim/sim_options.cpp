@@ -65,6 +65,7 @@ void ValidateSimOptions(const SimOptions& o) {
   }
   ValidateCoverageRepairOptions(o.repair);
   ValidateFaultOptions(o.faults);
+  ValidateBatteryOptions(o.battery);
 }
 
 // The keys are flat (a run's settings.sim, and the --sim-config files made from one), in the
@@ -131,6 +132,9 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   // Only when set: the runs without faults keep the keys they have always had.
   nlohmann::ordered_json faults = FaultOptionsToJson(o.faults);
   if (faults != FaultOptionsToJson(FaultOptions{})) j["faults"] = std::move(faults);
+  // Likewise the battery: the runs without one keep their keys.
+  nlohmann::ordered_json battery = BatteryOptionsToJson(o.battery);
+  if (battery != BatteryOptionsToJson(BatteryOptions{})) j["battery"] = std::move(battery);
   return j;
 }
 

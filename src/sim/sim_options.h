@@ -10,6 +10,7 @@
 #include "local/mpc.h"
 #include "sensing/camera.h"
 #include "sensing/voxel_map.h"
+#include "sim/battery.h"
 #include "sim/coverage_repair.h"
 #include "sim/faults.h"
 #include "sim/leg_planner.h"
@@ -127,6 +128,7 @@ struct SimOptions {
   CoverageRepairOptions repair;  ///< replacement viewpoints for skipped and blocked ones
   VoxelMapOptions map;           ///< the live occupancy map
   FaultOptions faults;           ///< the odometry estimate's errors and the faults (all off)
+  BatteryOptions battery;        ///< the battery and the sorties (off without plan sorties)
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;

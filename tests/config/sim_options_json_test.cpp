@@ -250,6 +250,38 @@ TEST(SimOptionsJson, FaultErrorsNameTheFileAndPath) {
   EXPECT_EQ(ErrorOf(R"({"faults": []})"), "cfg.json: faults: expected an object, got an array");
 }
 
+TEST(SimOptionsJson, BatteryRoundTripsAndIsRecordedOnlyWhenSet) {
+  EXPECT_FALSE(SimOptionsToJson(SimOptions{}).contains("battery"));
+  SimOptions o;
+  o.battery.capacity_s = 300, o.battery.reserve = 0.25, o.battery.climb_factor = 0.08;
+  o.battery.home_margin = 1.5, o.battery.check_hz = 2, o.battery.swap_s = 90;
+  const Json j = SimOptionsToJson(o);
+  ASSERT_TRUE(j.contains("battery"));
+  std::vector<std::string> same;
+  SameLeaves(j.at("battery"), BatteryOptionsToJson(BatteryOptions{}), "battery", &same);
+  EXPECT_TRUE(same.empty()) << "not changed: " << same.front();
+  EXPECT_EQ(RoundTrip(o), j);
+  const SimOptions back =
+      SimOptionsFromJson(Json::parse(R"({"battery": {"capacity_s": 240}})"), "cfg.json");
+  EXPECT_EQ(back.battery.capacity_s, 240.0);
+  EXPECT_EQ(back.battery.reserve, -1.0);  // absent keys keep their defaults
+  EXPECT_EQ(back.battery.swap_s, 120.0);
+}
+
+TEST(SimOptionsJson, BatteryErrorsNameTheFileAndPath) {
+  EXPECT_EQ(ErrorOf(R"({"battery": {"capacity_s": -1}})"),
+            "cfg.json: battery.capacity_s: -1 is outside [0, 1000000]");
+  EXPECT_EQ(ErrorOf(R"({"battery": {"reserve": 0.95}})"),
+            "cfg.json: battery.reserve: 0.95 is outside [-1, 0.9]");
+  EXPECT_EQ(ErrorOf(R"({"battery": {"home_margin": 0.9}})"),
+            "cfg.json: battery.home_margin: 0.9 is outside [1, 10]");
+  EXPECT_EQ(ErrorOf(R"({"battery": {"check_hz": 0}})"),
+            "cfg.json: battery.check_hz: 0 is outside [0.001, 1000]");
+  EXPECT_EQ(ErrorOf(R"({"battery": {"capacity": 300}})"),
+            "cfg.json: battery.capacity: unknown key (did you mean 'capacity_s'?)");
+  EXPECT_EQ(ErrorOf(R"({"battery": 300})"), "cfg.json: battery: expected an object, got a number");
+}
+
 TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
   SimOptions base;
   base.uav.v_max_m_s = -1;  // beyond what a file can set
