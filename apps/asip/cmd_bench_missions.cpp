@@ -25,6 +25,7 @@ struct MissionArgs {
   std::string configs, json, config, sim_config, executions;
   MissionBenchOptions o;
   bool quiet = false;
+  double max_flight_s = -1.0, reserve = -1.0;  // < 0: not given
 };
 
 void AddCommonOptions(CLI::App* cmd, MissionArgs* a) {
@@ -47,6 +48,12 @@ void Run(const MissionArgs& a, bool soak) {
   MissionBenchOptions o = a.o;
   o.configs = ParseConfigList(a.configs);
   o.plan = LoadPlanOptions(a.config);
+  if (a.max_flight_s >= 0) o.plan.common.sorties.max_flight_s = a.max_flight_s;
+  if (a.reserve >= 0) {
+    if (o.plan.common.sorties.max_flight_s <= 0)
+      throw InputError("--reserve: needs --max-flight-s");
+    o.plan.common.sorties.reserve = a.reserve;
+  }
   o.sim = LoadSimOptions(a.sim_config);  // each mission's noise seed (soak: noise, window) is drawn
   if (!a.executions.empty()) o.executions = ParseExecutionList(a.executions);
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
@@ -147,6 +154,13 @@ void AddBenchMissions(CLI::App& bench) {
     cmd->add_option("--execution", a->executions,
                     "Execution modes flown on every scene, side by side, e.g. stop,clusters "
                     "(default: the simulator options' mode)");
+    cmd->add_option("--max-flight-s", a->max_flight_s,
+                    "Plan sorties of at most T s each and fly them on a battery of T s (with "
+                    "landings and swaps; a line and a JSON object of the battery's figures)")
+        ->check(CLI::Range(0.0, 1e6));
+    cmd->add_option("--reserve", a->reserve,
+                    "With --max-flight-s: share kept in reserve (default 0.2)")
+        ->check(CLI::Range(0.0, 0.9));
     cmd->callback([a] { Run(*a, false); });
   }
   {

@@ -90,6 +90,8 @@ void AddSimulate(CLI::App& app) {
         "min clearance {:.3f} m, unreachable {} of {}, wall time {:.2f} s ({:.1f}x real time)\n",
         a->out, 100 * m.coverage, m.length_m, m.duration_s, m.collisions, m.min_clearance_m,
         m.unreachable_viewpoints, plan.viewpoints.size(), m.wall_time_s, rtf);
+    if (r.battery.on) std::cout << "  " << FormatBatteryLog(r.battery) << "\n";
+    if (!r.stop_reason.empty()) std::cout << "  stopped: " << r.stop_reason << "\n";
     for (const Unreachable& u : r.unreachable) {
       std::cout << fmt::format("  viewpoint {}: {}\n", u.viewpoint, u.reason);
     }

@@ -85,6 +85,14 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   s->link_hold_s = r.link_hold_s;
   s->min_person_distance_m =
       std::isfinite(r.min_person_distance_m) ? r.min_person_distance_m : -1.0;
+  s->battery = r.battery.on;
+  s->sorties = static_cast<int>(r.battery.sorties.size());
+  s->early_returns = r.battery.early_returns;
+  s->battery_deaths = r.battery.battery_deaths;
+  s->battery_capacity_s = r.battery.capacity_s;
+  for (const SortieRecord& k : r.battery.sorties) {
+    s->max_sortie_s = std::max(s->max_sortie_s, k.flight_time_s);
+  }
   if (o.keep_runs) {
     OmitTimings(&r.run);
     s->run = std::move(r.run);

@@ -83,6 +83,11 @@ struct MissionSample {
   double link_hold_s = 0.0;  ///< time spent in them [s]
   /// Least distance from the true UAV position to the walking person's box; -1: no person [m].
   double min_person_distance_m = -1.0;
+  /// On a battery (a plan with sorties, or the options' battery; sim/battery.h): the sorties
+  /// flown, the early returns, whether it ran flat, the longest sortie and the capacity.
+  bool battery = false;
+  int sorties = 0, early_returns = 0, battery_deaths = 0;
+  double max_sortie_s = 0.0, battery_capacity_s = 0.0;  ///< [s]
 };
 
 struct MissionBenchReport {

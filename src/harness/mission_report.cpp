@@ -55,6 +55,13 @@ nlohmann::ordered_json SampleJson(const MissionSample& s, bool with_faults) {
   } else {
     j["min_person_distance_m"] = nullptr;
   }
+  if (s.battery) {
+    j["battery"] = {{"capacity_s", s.battery_capacity_s},
+                    {"sorties", s.sorties},
+                    {"early_returns", s.early_returns},
+                    {"battery_deaths", s.battery_deaths},
+                    {"max_sortie_s", s.max_sortie_s}};
+  }
   if (with_faults) {
     j["faults"] = s.fault_names;
     j["fault_options"] = FaultOptionsToJson(s.faults);
@@ -94,6 +101,29 @@ SoakFigures Figures(const MissionBenchReport& r) {
   f.clearance_p1 = Quantile(clr, 0.01);
   f.clearance_median = Quantile(clr, 0.5);
   f.mean_coverage = clr.empty() ? 0.0 : cov / static_cast<double>(clr.size());
+  return f;
+}
+
+// The missions flown on a battery, summed: sorties, early returns, deaths, the longest sortie
+// against its battery's capacity; count 0 when none was.
+struct BatteryFigures {
+  int missions = 0, sorties = 0, early_returns = 0, battery_deaths = 0;
+  double max_sortie_s = 0.0, max_sortie_ratio = 0.0;
+};
+
+BatteryFigures Battery(const MissionBenchReport& r) {
+  BatteryFigures f;
+  for (const MissionSample& s : r.samples) {
+    if (!s.battery || s.crashed) continue;
+    ++f.missions;
+    f.sorties += s.sorties;
+    f.early_returns += s.early_returns;
+    f.battery_deaths += s.battery_deaths;
+    f.max_sortie_s = std::max(f.max_sortie_s, s.max_sortie_s);
+    if (s.battery_capacity_s > 0) {
+      f.max_sortie_ratio = std::max(f.max_sortie_ratio, s.max_sortie_s / s.battery_capacity_s);
+    }
+  }
   return f;
 }
 
@@ -140,6 +170,13 @@ void PrintMissionBenchTable(const MissionBenchReport& report, std::ostream& out)
       report.samples.size(), report.collisions, report.crashes, report.hangs,
       report.min_clearance_m, report.visited, report.unreachable, report.unaccounted,
       report.sim_time_s, report.wall_time_s, RealTimeFactor(report));
+  if (const BatteryFigures b = Battery(report); b.missions > 0) {
+    out << fmt::format(
+        "battery: {} missions, {} sorties, {} early returns, {} battery deaths, longest sortie "
+        "{:.1f} s ({:.3f} x the battery)\n",
+        b.missions, b.sorties, b.early_returns, b.battery_deaths, b.max_sortie_s,
+        b.max_sortie_ratio);
+  }
   for (const MissionSample& s : report.samples) {
     for (const std::string& r : s.reasons) {
       out << fmt::format("  mission {} (config {} seed {}): viewpoint {}\n", s.index, s.config,
@@ -220,6 +257,11 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
     j["min_person_distance_m"] = f.person_min;
   } else {
     j["min_person_distance_m"] = nullptr;
+  }
+  if (const BatteryFigures b = Battery(report); b.missions > 0) {
+    j["battery"] = {{"missions", b.missions},           {"sorties", b.sorties},
+                    {"early_returns", b.early_returns}, {"battery_deaths", b.battery_deaths},
+                    {"max_sortie_s", b.max_sortie_s},   {"max_sortie_ratio", b.max_sortie_ratio}};
   }
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const MissionSample& s : report.samples) rows.push_back(SampleJson(s, o.faults));
