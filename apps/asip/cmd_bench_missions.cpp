@@ -59,13 +59,18 @@ void Run(const MissionArgs& a, bool soak) {
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
                                       : o.configs.size() * static_cast<size_t>(o.instances);
   ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
-  const MissionBenchReport report =
-      RunMissionBench(o, [&bar](int done, int, const MissionSample& s) {
-        bar.Update(static_cast<size_t>(done),
-                   fmt::format("config {} seed {}: {} collisions, {} unreachable{}{}", s.config,
-                               s.scene_seed, s.collisions, s.unreachable, s.hang ? ", HANG" : "",
-                               s.crashed ? ", CRASH" : ""));
-      });
+  const MissionBenchReport report = RunMissionBench(o, [&bar](int done, int,
+                                                              const MissionSample& s) {
+    const std::string battery =
+        s.battery ? fmt::format(", {} sorties (longest {:.1f} s), {} early returns, {} deaths",
+                                s.sorties, s.max_sortie_s, s.early_returns, s.battery_deaths)
+                  : "";
+    bar.Update(static_cast<size_t>(done),
+               fmt::format("config {} seed {}: {} collisions, {} unreachable, coverage "
+                           "{:.2f} %{}{}{}",
+                           s.config, s.scene_seed, s.collisions, s.unreachable, 100 * s.coverage,
+                           battery, s.hang ? ", HANG" : "", s.crashed ? ", CRASH" : ""));
+  });
   bar.Finish();
   if (soak) {
     PrintSoakTable(report, std::cout);

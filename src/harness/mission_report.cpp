@@ -111,7 +111,7 @@ struct BatteryFigures {
   double max_sortie_s = 0.0, max_sortie_ratio = 0.0;
 };
 
-BatteryFigures Battery(const MissionBenchReport& r) {
+BatteryFigures SumBattery(const MissionBenchReport& r) {
   BatteryFigures f;
   for (const MissionSample& s : r.samples) {
     if (!s.battery || s.crashed) continue;
@@ -170,7 +170,7 @@ void PrintMissionBenchTable(const MissionBenchReport& report, std::ostream& out)
       report.samples.size(), report.collisions, report.crashes, report.hangs,
       report.min_clearance_m, report.visited, report.unreachable, report.unaccounted,
       report.sim_time_s, report.wall_time_s, RealTimeFactor(report));
-  if (const BatteryFigures b = Battery(report); b.missions > 0) {
+  if (const BatteryFigures b = SumBattery(report); b.missions > 0) {
     out << fmt::format(
         "battery: {} missions, {} sorties, {} early returns, {} battery deaths, longest sortie "
         "{:.1f} s ({:.3f} x the battery)\n",
@@ -258,7 +258,7 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
   } else {
     j["min_person_distance_m"] = nullptr;
   }
-  if (const BatteryFigures b = Battery(report); b.missions > 0) {
+  if (const BatteryFigures b = SumBattery(report); b.missions > 0) {
     j["battery"] = {{"missions", b.missions},           {"sorties", b.sorties},
                     {"early_returns", b.early_returns}, {"battery_deaths", b.battery_deaths},
                     {"max_sortie_s", b.max_sortie_s},   {"max_sortie_ratio", b.max_sortie_ratio}};
