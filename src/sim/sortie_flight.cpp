@@ -15,6 +15,8 @@ namespace {
 
 // The landing point counts as reached within reach_tolerance_m below this speed [m/s].
 constexpr double kLandingSpeed = 0.2;
+// Fresh searches of a way home that makes no progress before the mission stops [1].
+constexpr int kHomeAttempts = 3;
 // A path vertex this near a viewpoint is the viewpoint's [m].
 constexpr double kVertexMatch = 1e-3;
 // The reserve when neither the options nor the plan give one (the planner's default) [-].
@@ -157,19 +159,26 @@ std::string Flight::FlyHome(const Vec3& land) {
   view_settled_ = true;
   const double yaw = yaw_;
   std::string reason = TimeLimit();
-  if (reason.empty()) {
+  // A way home without progress is searched afresh from where the UAV is, on the live map as
+  // it is then (what blocked it included), up to kHomeAttempts times.
+  for (int attempt = 0; reason.empty() && attempt < kHomeAttempts; ++attempt) {
     LegState s{land, o_.limits.give_up_after_s,
                PathFollower(legs_.Plan({p_, land}), o_.control.follow)};
     s.last_progress = t_;
+    std::string stall;
     for (;;) {
       if (reason = TimeLimit(); !reason.empty()) break;
       if (step_ % ctrl_every_ == 0) {
-        if (reason = Control(&s); !reason.empty()) break;
+        if (stall = Control(&s); !stall.empty()) break;
       }
       yaw_goal_ = yaw;
       Step(s.a, yaw);
-      if ((p_ - land).norm() <= o_.control.reach_tolerance_m && v_.norm() < kLandingSpeed) break;
+      if ((p_ - land).norm() <= o_.control.reach_tolerance_m && v_.norm() < kLandingSpeed) {
+        homing_ = false;
+        return "";
+      }
     }
+    if (reason.empty() && attempt + 1 == kHomeAttempts) reason = stall;
   }
   homing_ = false;
   return reason;
