@@ -25,6 +25,7 @@ struct MissionArgs {
   std::string configs, json, config, sim_config, executions;
   MissionBenchOptions o;
   bool quiet = false;
+  double max_flight_s = -1.0, reserve = -1.0;  // < 0: not given
 };
 
 void AddCommonOptions(CLI::App* cmd, MissionArgs* a) {
@@ -47,18 +48,29 @@ void Run(const MissionArgs& a, bool soak) {
   MissionBenchOptions o = a.o;
   o.configs = ParseConfigList(a.configs);
   o.plan = LoadPlanOptions(a.config);
+  if (a.max_flight_s >= 0) o.plan.common.sorties.max_flight_s = a.max_flight_s;
+  if (a.reserve >= 0) {
+    if (o.plan.common.sorties.max_flight_s <= 0)
+      throw InputError("--reserve: needs --max-flight-s");
+    o.plan.common.sorties.reserve = a.reserve;
+  }
   o.sim = LoadSimOptions(a.sim_config);  // each mission's noise seed (soak: noise, window) is drawn
   if (!a.executions.empty()) o.executions = ParseExecutionList(a.executions);
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
                                       : o.configs.size() * static_cast<size_t>(o.instances);
   ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
-  const MissionBenchReport report =
-      RunMissionBench(o, [&bar](int done, int, const MissionSample& s) {
-        bar.Update(static_cast<size_t>(done),
-                   fmt::format("config {} seed {}: {} collisions, {} unreachable{}{}", s.config,
-                               s.scene_seed, s.collisions, s.unreachable, s.hang ? ", HANG" : "",
-                               s.crashed ? ", CRASH" : ""));
-      });
+  const MissionBenchReport report = RunMissionBench(o, [&bar](int done, int,
+                                                              const MissionSample& s) {
+    const std::string battery =
+        s.battery ? fmt::format(", {} sorties (longest {:.1f} s), {} early returns, {} deaths",
+                                s.sorties, s.max_sortie_s, s.early_returns, s.battery_deaths)
+                  : "";
+    bar.Update(static_cast<size_t>(done),
+               fmt::format("config {} seed {}: {} collisions, {} unreachable, coverage "
+                           "{:.2f} %{}{}{}",
+                           s.config, s.scene_seed, s.collisions, s.unreachable, 100 * s.coverage,
+                           battery, s.hang ? ", HANG" : "", s.crashed ? ", CRASH" : ""));
+  });
   bar.Finish();
   if (soak) {
     PrintSoakTable(report, std::cout);
@@ -147,6 +159,13 @@ void AddBenchMissions(CLI::App& bench) {
     cmd->add_option("--execution", a->executions,
                     "Execution modes flown on every scene, side by side, e.g. stop,clusters "
                     "(default: the simulator options' mode)");
+    cmd->add_option("--max-flight-s", a->max_flight_s,
+                    "Plan sorties of at most T s each and fly them on a battery of T s (with "
+                    "landings and swaps; a line and a JSON object of the battery's figures)")
+        ->check(CLI::Range(0.0, 1e6));
+    cmd->add_option("--reserve", a->reserve,
+                    "With --max-flight-s: share kept in reserve (default 0.2)")
+        ->check(CLI::Range(0.0, 0.9));
     cmd->callback([a] { Run(*a, false); });
   }
   {
