@@ -14,8 +14,8 @@
 namespace asip {
 namespace {
 
-// Pixels of each region away from its border, as a mask (255 = searched); regions smaller
-// than min_region_px are left out.
+// Pixels of each region away from its border and from the image's edge, as a mask (255 =
+// searched); regions smaller than min_region_px are left out.
 cv::Mat SearchMask(const std::vector<int>& regions, int w, int h, const DetectorOptions& o) {
   cv::Mat labels(h, w, CV_32F);
   if (regions.empty()) {
@@ -43,6 +43,15 @@ cv::Mat SearchMask(const std::vector<int>& regions, int w, int h, const Detector
     cv::dilate(labels, hi, k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   }
   cv::Mat mask = (lo == hi) & (labels > 0);
+  // The image's edge bounds every region too: the closing pads the image there, so a dark
+  // row or column at the edge (a floor or ceiling line) reads as a valley.
+  const int e = std::min({o.region_erode_px, w / 2, h / 2});
+  if (e > 0) {
+    mask.rowRange(0, e).setTo(0);
+    mask.rowRange(h - e, h).setTo(0);
+    mask.colRange(0, e).setTo(0);
+    mask.colRange(w - e, w).setTo(0);
+  }
   return mask;
 }
 

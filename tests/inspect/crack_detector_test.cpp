@@ -106,6 +106,15 @@ TEST(CrackDetector, ADarkeningIntoACornerIsNotACrack) {
   EXPECT_FALSE(DetectCracks(img, kW, kH, {}, DetectorOptions{}).cracks.empty());
 }
 
+TEST(CrackDetector, ADarkRowAtTheImageEdgeIsNotACrack) {
+  // The floor seen in the last row under a wall (labelled the wall's region by its normal).
+  std::vector<uint8_t> img = LineImage(0, 4);
+  for (int x = 0; x < kW; ++x) img[(kH - 1) * kW + x] /= 2;
+  EXPECT_TRUE(DetectCracks(img, kW, kH, {}, DetectorOptions{}).cracks.empty());
+  EXPECT_TRUE(
+      DetectCracks(img, kW, kH, std::vector<int>(kW * kH, 1), DetectorOptions{}).cracks.empty());
+}
+
 TEST(CrackDetector, SkeletonPolylinesOfABranch) {
   // A T: a horizontal bar of 41 px and a vertical stem of 20 px below its middle.
   const int w = 60, h = 40;
