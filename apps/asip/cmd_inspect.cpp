@@ -29,7 +29,7 @@ void AddInspect(CLI::App& app) {
   cmd->add_option("RUN", a->run, "Run file (asip-run/1) of a flight in that scene")->required();
   cmd->add_option("--out", a->out,
                   "Output folder: frames, frames.json, defects.json, "
-                  "inspection.json")
+                  "inspection.json, report.html")
       ->required();
   cmd->add_option("--config", a->config,
                   "JSON inspection options (sections render, detector, fusion, score)");
@@ -50,10 +50,13 @@ void AddInspect(CLI::App& app) {
     if (cmd->count("--sample-every") > 0) o.sample_every = a->sample_every;
     if (a->no_images) o.write_images = false;
     std::unique_ptr<ProgressBar> bar;
-    const InspectionResult r = RunInspection(scene, run, o, a->out, [&](int done, int total) {
-      if (!bar) bar = std::make_unique<ProgressBar>("inspect", total, a->quiet);
-      bar->Update(done);
-    });
+    const InspectionResult r = RunInspection(
+        scene, run, o, a->out,
+        [&](int done, int total) {
+          if (!bar) bar = std::make_unique<ProgressBar>("inspect", total, a->quiet);
+          bar->Update(done);
+        },
+        a->scene, a->run);
     bar.reset();
     std::cout << fmt::format(
         "wrote {}: {} frames (render {:.1f} ms, detection {:.1f} ms per frame, median), {} "

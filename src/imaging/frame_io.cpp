@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -18,6 +20,24 @@ std::string FrameColorName(int index) { return fmt::format("frame_{:04d}.png", i
 std::string FrameDepthName(int index) { return fmt::format("frame_{:04d}_depth.png", index); }
 std::string FrameSurfaceName(int index) { return fmt::format("frame_{:04d}_surface.png", index); }
 std::string FrameMaskName(int index) { return fmt::format("frame_{:04d}_cracks.png", index); }
+
+std::string EncodeBase64(const std::string& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    uint32_t v = 0;
+    for (size_t k = 0; k < 3; ++k) {
+      v = (v << 8) | (k < n ? static_cast<uint8_t>(bytes[i + k]) : 0u);
+    }
+    for (size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return out;
+}
 
 std::string EncodePng(const void* pixels, int width, int height, int channels, int depth_bits) {
   const int type = depth_bits == 16 ? CV_MAKETYPE(CV_16U, channels) : CV_MAKETYPE(CV_8U, channels);

@@ -25,4 +25,7 @@ nlohmann::ordered_json FrameToJson(const Frame& frame);
 /// Encodes 8-bit grey, 8-bit RGB or 16-bit grey pixels as PNG bytes.
 std::string EncodePng(const void* pixels, int width, int height, int channels, int depth_bits);
 
+/// Base64 of bytes (RFC 4648, with padding), for images embedded in self-contained HTML.
+std::string EncodeBase64(const std::string& bytes);
+
 }  // namespace asip

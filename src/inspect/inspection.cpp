@@ -13,6 +13,7 @@
 #include "formats/json_util.h"
 #include "imaging/frame_io.h"
 #include "inspect/face_regions.h"
+#include "inspect/report_html.h"
 #include "world/solids.h"
 
 namespace asip {
@@ -161,7 +162,8 @@ std::vector<uint8_t> GreyOf(const std::vector<uint8_t>& rgb) {
 }
 
 InspectionResult RunInspection(const Scene& scene, const Run& run, const InspectOptions& o,
-                               const std::string& out_dir, const InspectProgress& progress) {
+                               const std::string& out_dir, const InspectProgress& progress,
+                               const std::string& scene_name, const std::string& run_name) {
   CheckDetectorOptions(o.detector);
   const EvalOptions eo = EvalOptionsFromSettings(run.settings);
   const Intrinsics k = IntrinsicsOf(eo.camera);
@@ -214,6 +216,8 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
   WriteFileAtomic((d / "frames.json").string(), DumpPretty(fr));
   WriteFileAtomic((d / "defects.json").string(), DumpPretty(DefectsToJson(res.defects)));
   WriteFileAtomic((d / "inspection.json").string(), DumpPretty(InspectionToJson(res, o)));
+  WriteFileAtomic((d / "report.html").string(),
+                  InspectionReportHtml(scene, world, k, res, o, {scene_name, run_name}));
   return res;
 }
 

@@ -62,10 +62,13 @@ struct InspectionResult {
 using InspectProgress = std::function<void(int, int)>;
 
 /// Runs the whole product. With a non-empty out_dir, writes there (atomically, each file):
-/// the frames' PNGs (write_images), frames.json, defects.json and inspection.json (settings,
-/// score, timings). The camera and camera_rate_hz come from the run's settings.
+/// the frames' PNGs (write_images), frames.json, defects.json, inspection.json (settings,
+/// score, timings) and report.html (report_html.h; its heading names scene_name and
+/// run_name). The camera and camera_rate_hz come from the run's settings.
 InspectionResult RunInspection(const Scene& scene, const Run& run, const InspectOptions& options,
-                               const std::string& out_dir, const InspectProgress& progress = {});
+                               const std::string& out_dir, const InspectProgress& progress = {},
+                               const std::string& scene_name = "",
+                               const std::string& run_name = "");
 
 /// inspection.json: settings, frame and defect counts, the score, median timings per frame.
 nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const InspectOptions& o);

@@ -112,6 +112,8 @@ InspectionScore ScoreDefects(const std::vector<Crack>& truth,
   for (const Defect& d : defects) {
     const std::vector<Vec3> samples = SamplePolyline(d.points, o.sample_m);
     bool matched = false;
+    double own_best = -1.0;
+    s.detection_truth.push_back(-1);
     for (size_t t = 0; t < truth.size(); ++t) {
       std::vector<double> dist;
       for (const Vec3& p : samples) dist.push_back(PointPolylineDistance(p, truth[t].points));
@@ -120,6 +122,10 @@ InspectionScore ScoreDefects(const std::vector<Crack>& truth,
       const double overlap = on / samples.size();
       if (overlap < o.min_overlap) continue;
       matched = true;
+      if (overlap > own_best) {
+        own_best = overlap;
+        s.detection_truth.back() = static_cast<int>(t);
+      }
       TruthRecord& r = s.truths[t];
       r.recalled = true;
       matched_length[t] += d.length_m;
@@ -142,6 +148,9 @@ InspectionScore ScoreDefects(const std::vector<Crack>& truth,
 }
 
 void MergeScores(InspectionScore* a, const InspectionScore& b) {
+  // Truth indices of b's detections move past a's truths.
+  const int offset = static_cast<int>(a->truths.size());
+  for (int t : b.detection_truth) a->detection_truth.push_back(t < 0 ? t : t + offset);
   a->truths.insert(a->truths.end(), b.truths.begin(), b.truths.end());
   a->detections += b.detections;
   a->matched_detections += b.matched_detections;

@@ -51,6 +51,8 @@ struct InspectionScore {
   std::vector<TruthRecord> truths;
   int detections = 0;
   int matched_detections = 0;
+  std::vector<int> detection_truth;  ///< per detection: the true crack it overlaps most of
+                                     ///< those it matches, -1 when it matches none
 };
 
 /// Scores defects against the scene's cracks with their sightings (one per crack).

@@ -112,6 +112,10 @@ TEST(Scoring, PrecisionRecallAndLocalisationByHand) {
   const InspectionScore s = ScoreDefects(truth, seen, d, o);
   EXPECT_EQ(s.detections, 3);
   EXPECT_EQ(s.matched_detections, 1);
+  EXPECT_EQ(s.detection_truth, (std::vector<int>{0, -1, -1}));
+  InspectionScore both = s;
+  MergeScores(&both, s);  // a second scene's truths come after the first's
+  EXPECT_EQ(both.detection_truth, (std::vector<int>{0, -1, -1, 2, -1, -1}));
   ASSERT_EQ(s.truths.size(), 2u);
   EXPECT_TRUE(s.truths[0].recalled);
   EXPECT_FALSE(s.truths[1].recalled);
