@@ -47,7 +47,7 @@ const World& TheWorld() {
 void BM_RenderFrame(benchmark::State& state) {
   const World& w = TheWorld();
   for (auto _ : state) {
-    Frame f = RenderFrame(w.render, w.k, w.pose, RenderOptions{}, 0);
+    Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
     benchmark::DoNotOptimize(f.rgb.data());
   }
 }
@@ -55,7 +55,7 @@ BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond);
 
 void BM_FaceRegions(benchmark::State& state) {
   const World& w = TheWorld();
-  const Frame f = RenderFrame(w.render, w.k, w.pose, RenderOptions{}, 0);
+  const Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
   for (auto _ : state) {
     std::vector<int> r = FaceRegions(w.faces, w.k, w.pose, f.depth, 0.05, 4.0);
     benchmark::DoNotOptimize(r.data());
@@ -65,7 +65,7 @@ BENCHMARK(BM_FaceRegions)->Unit(benchmark::kMillisecond);
 
 void BM_DetectCracks(benchmark::State& state) {
   const World& w = TheWorld();
-  const Frame f = RenderFrame(w.render, w.k, w.pose, RenderOptions{}, 0);
+  const Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
   const std::vector<int> regions = FaceRegions(w.faces, w.k, w.pose, f.depth, 0.05, 4.0);
   const std::vector<uint8_t> grey = GreyOf(f.rgb);
   size_t cracks = 0;

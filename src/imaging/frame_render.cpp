@@ -64,7 +64,8 @@ double ValueNoise(double x, double y, uint64_t salt, LatticeCache::Cell* cell) {
 }
 
 // Concrete reflectance at surface coordinates (m): fractal value noise around the mean.
-double Concrete(const RenderOptions& o, double x, double y, uint64_t salt, LatticeCache* cache) {
+double Concrete(const FrameRenderOptions& o, double x, double y, uint64_t salt,
+                LatticeCache* cache) {
   double sum = 0.0, amp = 1.0, norm = 0.0, freq = 1.0 / o.texture_scale_m;
   for (int i = 0; i < o.texture_octaves; ++i) {
     sum += amp * (ValueNoise(x * freq, y * freq, salt + i, &cache->octave[i]) - 0.5);
@@ -122,11 +123,11 @@ double HashGaussian(uint64_t h) {
 
 // Shades one pixel's hit: reflectance, light, cracks; writes R, G, B.
 // Light reaching a surface at `range` m with cosine of incidence cos_inc, fraction of full scale.
-double Light(const RenderOptions& o, double range, double cos_inc) {
+double Light(const FrameRenderOptions& o, double range, double cos_inc) {
   return o.ambient + o.light_gain * cos_inc * std::pow(o.light_ref_m / std::max(range, 0.05), 2);
 }
 
-void ShadePixel(const RenderWorld& world, const RenderOptions& o, const CameraPose& pose,
+void ShadePixel(const RenderWorld& world, const FrameRenderOptions& o, const CameraPose& pose,
                 const Vec3& d, double fx, double exposure, const SurfaceHit& hit, uint64_t noise,
                 LatticeCache* cache, uint8_t* rgb) {
   const Vec3 q = pose.p + hit.t * d;
@@ -164,7 +165,7 @@ void ShadePixel(const RenderWorld& world, const RenderOptions& o, const CameraPo
 
 }  // namespace
 
-nlohmann::ordered_json RenderOptionsToJson(const RenderOptions& o) {
+nlohmann::ordered_json FrameRenderOptionsToJson(const FrameRenderOptions& o) {
   return {{"albedo", o.albedo},
           {"texture_contrast", o.texture_contrast},
           {"texture_scale_m", o.texture_scale_m},
@@ -178,10 +179,11 @@ nlohmann::ordered_json RenderOptionsToJson(const RenderOptions& o) {
           {"seed", o.seed}};
 }
 
-RenderOptions RenderOptionsFromJson(const nlohmann::json& j, const RenderOptions& base) {
+FrameRenderOptions FrameRenderOptionsFromJson(const nlohmann::json& j,
+                                              const FrameRenderOptions& base) {
   using sensing_internal::ReadJsonInt;
   using sensing_internal::ReadJsonNumber;
-  RenderOptions o = base;
+  FrameRenderOptions o = base;
   ReadJsonNumber(j, "albedo", 1e-3, 1.0, &o.albedo);
   ReadJsonNumber(j, "texture_contrast", 0.0, 0.99, &o.texture_contrast);
   ReadJsonNumber(j, "texture_scale_m", 1e-3, 100.0, &o.texture_scale_m);
@@ -201,7 +203,7 @@ RenderOptions RenderOptionsFromJson(const nlohmann::json& j, const RenderOptions
 }
 
 Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPose& pose,
-                  const RenderOptions& options, int index) {
+                  const FrameRenderOptions& options, int index) {
   Frame fr;
   fr.index = index;
   fr.pose = pose;

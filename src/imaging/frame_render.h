@@ -15,7 +15,7 @@
 namespace asip {
 
 /// Appearance of the rendered frames. Intensities are fractions of the sensor's full scale.
-struct RenderOptions {
+struct FrameRenderOptions {
   double albedo = 0.5;             ///< mean reflectance of the concrete, (0, 1]
   double texture_contrast = 0.12;  ///< amplitude of the concrete's brightness variation, [0, 1)
   double texture_scale_m = 0.4;    ///< wavelength of the coarsest texture octave, m
@@ -30,9 +30,10 @@ struct RenderOptions {
   uint64_t seed = 1;               ///< noise stream (with the frame index)
 };
 
-nlohmann::ordered_json RenderOptionsToJson(const RenderOptions& o);
+nlohmann::ordered_json FrameRenderOptionsToJson(const FrameRenderOptions& o);
 /// Reads the keys present (others keep base's); throws std::runtime_error naming the key.
-RenderOptions RenderOptionsFromJson(const nlohmann::json& j, const RenderOptions& base = {});
+FrameRenderOptions FrameRenderOptionsFromJson(const nlohmann::json& j,
+                                              const FrameRenderOptions& base = {});
 
 /// One rendered frame. Images are row-major, width x height.
 struct Frame {
@@ -48,6 +49,6 @@ struct Frame {
 
 /// Renders the frame seen from `pose` (noise stream `index`).
 Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPose& pose,
-                  const RenderOptions& options, int index);
+                  const FrameRenderOptions& options, int index);
 
 }  // namespace asip

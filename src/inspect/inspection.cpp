@@ -58,7 +58,7 @@ double Millis(std::chrono::steady_clock::time_point a) {
 nlohmann::ordered_json InspectOptionsToJson(const InspectOptions& o) {
   return {{"visits", o.visits},
           {"sample_every", o.sample_every},
-          {"render", RenderOptionsToJson(o.render)},
+          {"render", FrameRenderOptionsToJson(o.render)},
           {"detector", DetectorOptionsToJson(o.detector)},
           {"fusion", FusionOptionsToJson(o.fusion)},
           {"score",
@@ -77,8 +77,9 @@ InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOpti
     o.visits = j.at("visits").get<bool>();
   }
   sensing_internal::ReadJsonInt(j, "sample_every", 0, 1000000, &o.sample_every);
-  o.render = Section(j, "render",
-                     [&](const nlohmann::json& s) { return RenderOptionsFromJson(s, o.render); });
+  o.render = Section(j, "render", [&](const nlohmann::json& s) {
+    return FrameRenderOptionsFromJson(s, o.render);
+  });
   o.detector = Section(j, "detector", [&](const nlohmann::json& s) {
     return DetectorOptionsFromJson(s, o.detector);
   });

@@ -19,7 +19,7 @@ struct InspectOptions {
   bool visits = true;        ///< a frame at each visited viewpoint (its time, position and yaw)
   int sample_every = 0;      ///< also every N-th camera sample of the trajectory (0: none)
   bool write_images = true;  ///< write each frame's PNGs (colour, depth, surface id)
-  RenderOptions render;
+  FrameRenderOptions render;
   DetectorOptions detector;
   FusionOptions fusion;
   ScoreOptions score;

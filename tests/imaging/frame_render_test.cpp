@@ -28,8 +28,8 @@ struct WallView {
   }
 };
 
-RenderOptions Plain() {
-  RenderOptions o;
+FrameRenderOptions Plain() {
+  FrameRenderOptions o;
   o.noise_std = 0;
   o.texture_contrast = 0;
   return o;
@@ -79,7 +79,7 @@ TEST(FrameRender, CrackIsDrawnAtItsTrueWidth) {
   // 4 / fx = 17.7 mm, so the crack darkens about 2 / 17.7 of one column (or two).
   s.scene.defects.push_back({{Vec3(5.3, 0, 1.0), Vec3(5.3, 0, 2.0)}, 2.0});
   const RenderWorld world(s.scene);
-  const RenderOptions o = Plain();
+  const FrameRenderOptions o = Plain();
   const Frame f = RenderFrame(world, s.k, s.pose, o, 0);
   const Frame bare = RenderFrame(RenderWorld(test::RectRoom(10, 8)), s.k, s.pose, o, 0);
   const auto uvd = ProjectPoint(s.k, s.pose, Vec3(5.3, 0, 1.5));
