@@ -14,6 +14,7 @@
 #include "formats/plan_json.h"
 #include "formats/scene_json.h"
 #include "global/planner.h"
+#include "inspect/inspection.h"
 #include "render/figure.h"
 #include "render/viewer_assets.h"
 #include "sim/mission.h"
@@ -33,6 +34,7 @@ void AddDemo(CLI::App& app) {
     g.config = 5;
     g.seed = 1;
     g.obstacles = 5;
+    g.defects = 10;  // cracks from their own random stream: walls and boxes are unchanged
     const Scene scene = GenerateScene(g);
     const std::string scene_path = *out + "/scene.json";
     SaveScene(scene, scene_path);
@@ -60,6 +62,13 @@ void AddDemo(CLI::App& app) {
     const PlanOrRun flown = sim.run;
     const std::string run_fig = *out + "/run.svg";
     WriteFigure(run_fig, scene, &flown, eval, "asip demo: flown trajectory (true world)");
+    // The inspection product of the flight: defects and the report (no frame images).
+    std::cerr << "asip demo: inspecting the flight's frames (about half a minute) ...\n";
+    InspectOptions io;
+    io.write_images = false;
+    const std::string insp = *out + "/inspection";
+    const InspectionResult ir = RunInspection(scene, sim.run, io, insp, {}, scene_path, run_path);
+    const nlohmann::ordered_json score = ScoreToJson(ir.score, io.score);
     // The 3D viewer, unless this build has none (-DASIP_BUILD_VIEWER=OFF).
     std::string view = "not in this build (ASIP_BUILD_VIEWER=OFF)";
     if (viewer_assets::Embedded()) {
@@ -79,6 +88,8 @@ void AddDemo(CLI::App& app) {
         "  mean |dyaw|    {:.3f} rad\n"
         "  flight         {}: coverage {:.2f} % (true world), {:.1f} m in {:.0f} s,\n"
         "                 {} collisions, min clearance {:.2f} m, {} viewpoints skipped\n"
+        "  inspection     {}/report.html: {} frames, {} defects; precision {:.2f}, recall "
+        "{:.2f} against the scene's {} cracks\n"
         "  figures        {}/scene.svg, {}, {}\n"
         "  3D viewer      {}\n"
         "  total time     {:.2f} s\n",
@@ -86,7 +97,9 @@ void AddDemo(CLI::App& app) {
         map.surface.cell_count(), eval.cell_size_m, map.target_area_m2, plan_path, pm.n_viewpoints,
         plan.clusters.size(), plan.metrics["plan_time_s"].get<double>(), 100 * pm.coverage,
         pm.length_m, pm.mean_abs_dyaw_rad, run_path, 100 * rm.coverage, rm.length_m, rm.duration_s,
-        rm.collisions, rm.min_clearance_m, rm.unreachable_viewpoints, *out, fig, run_fig, view,
+        rm.collisions, rm.min_clearance_m, rm.unreachable_viewpoints, insp, ir.captures.size(),
+        ir.defects.size(), score["precision"].get<double>(),
+        score["classes"][0]["recall"].get<double>(), scene.defects.size(), *out, fig, run_fig, view,
         secs);
   });
 }
