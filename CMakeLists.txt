@@ -55,6 +55,10 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)  # metre
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)        # DXF floor plans
 pkg_check_modules(OCTOMAP REQUIRED IMPORTED_TARGET octomap)      # .bt / .ot map files
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
+# Open3D (libopen3d-dev): the reconstruction's down-sampling, outlier removal, normals and
+# Poisson meshing; linked into asip_inspect alone (src/inspect/reconstruction_open3d.cpp is
+# the one file that includes it).
+find_package(Open3D 0.16 REQUIRED)
 # LBFGS++ (liblbfgspp-dev) is header-only: <LBFGS.h> on the default include path.
 
 # One static library per folder of src/, each linking only the layers below it. The order
@@ -70,7 +74,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
 #   local     B-spline static planner, MPC, view-angle planner
 #   sim       the closed-loop simulator
 #   eval      the evaluator: coverage, run metrics, their JSON and text
-#   inspect   the inspection product: crack detection, lifting to 3D, fusion, scoring
+#   inspect   the inspection product: crack detection, lifting to 3D, fusion, the LiDAR
+#             reconstruction (Open3D), scoring
 #   config    plan and simulator option files
 #   render    figures (SVG, PNG), the 3D viewer page, the coverage mesh (PLY)
 #   harness   benchmarks: bench global / missions / occlusion / soak / tsp and their reports
@@ -99,8 +104,9 @@ asip_layer(local asip_sensing)
 asip_layer(sim asip_local)
 asip_layer(eval asip_sim asip_formats)
 asip_layer(inspect asip_eval asip_imaging ${OpenCV_LIBS})
+target_link_libraries(asip_inspect PRIVATE Open3D::Open3D)
 asip_layer(config asip_global asip_sim asip_formats)
-asip_layer(render asip_eval asip_formats PkgConfig::CAIRO)
+asip_layer(render asip_eval asip_formats asip_inspect PkgConfig::CAIRO)
 asip_layer(harness asip_eval asip_global asip_render asip_config asip_inspect)
 
 option(ASIP_BUILD_APP "Build the asip program (the CLI tests need it)" ON)

@@ -1,0 +1,93 @@
+// The Open3D stages of the reconstruction (see reconstruction.h): the only file that includes
+// Open3D, so that no Open3D type reaches a header of ours.
+#include <open3d/geometry/KDTreeSearchParam.h>
+#include <open3d/geometry/PointCloud.h>
+#include <open3d/geometry/TriangleMesh.h>
+#include <open3d/utility/Logging.h>
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+
+#include "inspect/reconstruction.h"
+
+namespace asip {
+namespace {
+
+// Points and their unit directions towards the sensor as Open3D normals: the voxel grid
+// averages them with the points, and the normal estimation then orients each normal to agree
+// with its point's averaged direction, so that every normal faces the sensors that saw it.
+open3d::geometry::PointCloud ToOpen3d(const LidarCloud& c) {
+  open3d::geometry::PointCloud pc;
+  pc.points_ = c.points;
+  pc.normals_.resize(c.points.size());
+  for (size_t i = 0; i < c.points.size(); ++i) {
+    const Vec3 d = c.origins[i] - c.points[i];
+    const double n = d.norm();
+    pc.normals_[i] = n > 0 ? Vec3(d / n) : Vec3(0, 0, 1);
+  }
+  return pc;
+}
+
+ColouredGeometry CloudOf(const open3d::geometry::PointCloud& pc) {
+  ColouredGeometry g;
+  g.points = pc.points_;
+  g.normals = pc.normals_;
+  return g;
+}
+
+ColouredGeometry MeshOf(const open3d::geometry::TriangleMesh& m) {
+  ColouredGeometry g;
+  g.points = m.vertices_;
+  g.triangles.reserve(m.triangles_.size());
+  for (const Eigen::Vector3i& t : m.triangles_) g.triangles.push_back({t.x(), t.y(), t.z()});
+  return g;
+}
+
+// Removes the share `trim` of the vertices of lowest Poisson density (the surface the
+// reconstruction invents where no point supports it) and the triangles that use them.
+void TrimByDensity(const std::vector<double>& density, double trim,
+                   open3d::geometry::TriangleMesh* mesh) {
+  if (trim <= 0 || density.empty()) return;
+  std::vector<double> sorted = density;
+  const size_t k = std::min(sorted.size() - 1, static_cast<size_t>(trim * sorted.size()));
+  std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+  const double threshold = sorted[k];
+  std::vector<bool> remove(density.size());
+  for (size_t i = 0; i < density.size(); ++i) remove[i] = density[i] < threshold;
+  mesh->RemoveVerticesByMask(remove);
+}
+
+}  // namespace
+
+Reconstruction BuildReconstruction(const LidarCloud& cloud, const ReconstructionOptions& o) {
+  CheckReconstructionOptions(o);
+  open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
+  Reconstruction r;
+  r.raw_points = static_cast<int>(cloud.points.size());
+  if (cloud.points.empty()) return r;
+  const open3d::geometry::PointCloud raw = ToOpen3d(cloud);
+  const std::shared_ptr<open3d::geometry::PointCloud> down = raw.VoxelDownSample(o.voxel_m);
+  auto [clean, kept] = down->RemoveStatisticalOutliers(static_cast<size_t>(o.outlier_neighbours),
+                                                       o.outlier_std_ratio);
+  clean->EstimateNormals(
+      open3d::geometry::KDTreeSearchParamHybrid(o.normal_radius_m, o.normal_neighbours), true);
+  r.cloud = CloudOf(*clean);
+  if (clean->points_.size() < 4) return r;
+  auto [mesh, density] = open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(
+      *clean, static_cast<size_t>(o.poisson_depth), 0.0f, 1.1f, false, 1);
+  TrimByDensity(density, o.density_trim, mesh.get());
+  mesh->RemoveUnreferencedVertices();
+  r.mesh = MeshOf(*mesh);
+  if (static_cast<int>(mesh->triangles_.size()) > o.viewer_triangles) {
+    const auto small = mesh->SimplifyQuadricDecimation(
+        o.viewer_triangles, std::numeric_limits<double>::infinity(), 1.0);
+    small->RemoveUnreferencedVertices();
+    r.viewer_mesh = MeshOf(*small);
+  } else {
+    r.viewer_mesh = r.mesh;
+  }
+  return r;
+}
+
+}  // namespace asip
