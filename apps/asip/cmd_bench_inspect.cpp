@@ -43,7 +43,7 @@ void AddBenchInspect(CLI::App& bench) {
   cmd->add_option("--config", a->config, "JSON planning options (camera, standoff, ...)");
   cmd->add_option("--sim-config", a->sim_config, "JSON simulator options");
   cmd->add_option("--inspect-config", a->inspect_config,
-                  "JSON inspection options (render, detector, fusion, score)");
+                  "JSON inspection options (render, detector, fusion, score, reconstruction)");
   cmd->add_option("--json", a->json, "Also write the figures as JSON");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {

@@ -12,6 +12,7 @@
 #include "inspect/inspection.h"
 #include "inspect/photo_detect.h"
 #include "progress.h"
+#include "render/viewer_inspection.h"
 
 namespace asip::cli {
 
@@ -21,22 +22,27 @@ void AddInspect(CLI::App& app) {
   struct Args {
     std::string scene, run, out, config;
     int sample_every = 0;
-    bool no_images = false, quiet = false;
+    bool no_images = false, no_reconstruction = false, no_viewer = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1), its defects are the truth")
       ->required();
   cmd->add_option("RUN", a->run, "Run file (asip-run/1) of a flight in that scene")->required();
   cmd->add_option("--out", a->out,
-                  "Output folder: frames, frames.json, defects.json, "
-                  "inspection.json, report.html")
+                  "Output folder: frames, frames.json, defects.json, cloud.ply, mesh.ply, "
+                  "inspection.json, report.html, viewer.html")
       ->required();
   cmd->add_option("--config", a->config,
-                  "JSON inspection options (sections render, detector, fusion, score)");
+                  "JSON inspection options (sections render, detector, fusion, score, "
+                  "reconstruction)");
   cmd->add_option("--sample-every", a->sample_every,
                   "Also a frame at every N-th camera sample (0: the visited viewpoints only)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-images", a->no_images, "Do not write the frames' PNGs");
+  cmd->add_flag("--no-reconstruction", a->no_reconstruction,
+                "No LiDAR reconstruction (cloud.ply, mesh.ply) and no score of it");
+  cmd->add_flag("--no-viewer", a->no_viewer,
+                "No viewer.html (the 3D viewer with the reconstruction and the defects)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {
     const Scene scene = LoadScene(a->scene);
@@ -49,6 +55,7 @@ void AddInspect(CLI::App& app) {
     InspectOptions o = LoadInspectOptions(a->config);
     if (cmd->count("--sample-every") > 0) o.sample_every = a->sample_every;
     if (a->no_images) o.write_images = false;
+    if (a->no_reconstruction) o.reconstruction.enabled = false;
     std::unique_ptr<ProgressBar> bar;
     const InspectionResult r = RunInspection(
         scene, run, o, a->out,
@@ -63,6 +70,11 @@ void AddInspect(CLI::App& app) {
         "defects\n",
         a->out, r.captures.size(), MedianOf(r.render_ms), MedianOf(r.detect_ms), r.defects.size());
     if (!scene.defects.empty()) std::cout << ScoreToText(r.score, o.score);
+    std::cout << ReconstructionScoreToText(r.reconstruction_score);
+    if (!a->no_viewer) {
+      const std::string page = WriteInspectionViewer(scene, run, r, a->out);
+      if (!page.empty()) std::cout << "wrote " << page << "\n";
+    }
   });
 }
 

@@ -39,6 +39,9 @@ InspectBenchReport RunInspectBench(const InspectBenchOptions& o,
     s.render_ms_median = MedianOf(r.render_ms);
     s.detect_ms_median = MedianOf(r.detect_ms);
     s.score = r.score;
+    s.reconstruction = ReconstructionScoreToJson(r.reconstruction_score);
+    s.reconstruction_ms = r.reconstruction_ms;
+    MergeReconstructionScores(&rep.reconstruction, r.reconstruction_score);
     MergeScores(&rep.total, r.score);
     rep.render_ms.insert(rep.render_ms.end(), r.render_ms.begin(), r.render_ms.end());
     rep.detect_ms.insert(rep.detect_ms.end(), r.detect_ms.begin(), r.detect_ms.end());
@@ -64,10 +67,13 @@ nlohmann::ordered_json InspectBenchToJson(const InspectBenchReport& r,
                       {"true_cracks", s.true_cracks},
                       {"render_ms_median", s.render_ms_median},
                       {"detect_ms_median", s.detect_ms_median},
-                      {"score", ScoreToJson(s.score, o.inspect.score)}});
+                      {"score", ScoreToJson(s.score, o.inspect.score)},
+                      {"reconstruction", s.reconstruction},
+                      {"reconstruction_ms", s.reconstruction_ms}});
   }
   j["scenes"] = scenes;
   j["score"] = ScoreToJson(r.total, o.inspect.score);
+  j["reconstruction"] = ReconstructionScoreToJson(r.reconstruction);
   j["timing_ms"] = {{"frames", r.render_ms.size()},
                     {"render_median", MedianOf(r.render_ms)},
                     {"detect_median", MedianOf(r.detect_ms)}};
@@ -80,7 +86,7 @@ std::string InspectBenchToText(const InspectBenchReport& r, const InspectBenchOp
       "{:.1f} ms, detection {:.1f} ms per frame (median)\n",
       o.scenes, o.config, o.seed, o.seed + o.scenes - 1, o.defects, o.noise_std_m,
       r.render_ms.size(), MedianOf(r.render_ms), MedianOf(r.detect_ms));
-  return out + ScoreToText(r.total, o.inspect.score);
+  return out + ScoreToText(r.total, o.inspect.score) + ReconstructionScoreToText(r.reconstruction);
 }
 
 }  // namespace asip

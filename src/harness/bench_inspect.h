@@ -1,7 +1,7 @@
 // The harness behind `asip bench inspect`: generated scenes with cracks, each planned, flown
 // closed-loop with LiDAR noise and inspected (frames, detection, fusion); the scores of all
 // scenes aggregated (precision, recall, localisation and length errors by width class and
-// ground sampling distance) with the time per frame.
+// ground sampling distance; reconstruction accuracy and completeness) with the time per frame.
 #pragma once
 
 #include <cstdint>
@@ -33,12 +33,15 @@ struct InspectBenchSample {
   int frames = 0, defects = 0, true_cracks = 0;
   double render_ms_median = 0.0, detect_ms_median = 0.0;
   InspectionScore score;
+  nlohmann::ordered_json reconstruction;  ///< ReconstructionScoreToJson of the scene
+  double reconstruction_ms = 0.0;
 };
 
 struct InspectBenchReport {
   std::vector<InspectBenchSample> samples;
-  InspectionScore total;          ///< every scene's records together
-  std::vector<double> render_ms;  ///< every frame's render time, ms
+  InspectionScore total;               ///< every scene's records together
+  ReconstructionScore reconstruction;  ///< every scene's points and areas together
+  std::vector<double> render_ms;       ///< every frame's render time, ms
   std::vector<double> detect_ms;  ///< every frame's detection time (regions, detector, lift), ms
 };
 

@@ -13,6 +13,7 @@
 #include "formats/json_util.h"
 #include "imaging/frame_io.h"
 #include "inspect/face_regions.h"
+#include "inspect/recon_ply.h"
 #include "inspect/report_html.h"
 #include "world/solids.h"
 
@@ -66,11 +67,13 @@ nlohmann::ordered_json InspectOptionsToJson(const InspectOptions& o) {
             {"min_overlap", o.score.min_overlap},
             {"sample_m", o.score.sample_m},
             {"visible_depth_m", o.score.visible_depth_m},
-            {"target_gsd_mm", o.score.target_gsd_mm}}}};
+            {"target_gsd_mm", o.score.target_gsd_mm}}},
+          {"reconstruction", ReconstructionOptionsToJson(o.reconstruction)}};
 }
 
 InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOptions& base) {
-  CheckKeys(j, {"visits", "sample_every", "render", "detector", "fusion", "score"});
+  CheckKeys(j,
+            {"visits", "sample_every", "render", "detector", "fusion", "score", "reconstruction"});
   InspectOptions o = base;
   if (j.contains("visits")) {
     if (!j.at("visits").is_boolean()) throw std::runtime_error("visits: not a boolean");
@@ -92,6 +95,9 @@ InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOpti
     sensing_internal::ReadJsonNumber(s, "visible_depth_m", 1e-4, 1, &r.visible_depth_m);
     sensing_internal::ReadJsonNumber(s, "target_gsd_mm", 1e-3, 1000, &r.target_gsd_mm);
     return r;
+  });
+  o.reconstruction = Section(j, "reconstruction", [&](const nlohmann::json& s) {
+    return ReconstructionOptionsFromJson(s, o.reconstruction);
   });
   return o;
 }
@@ -165,6 +171,7 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
                                const std::string& out_dir, const InspectProgress& progress,
                                const std::string& scene_name, const std::string& run_name) {
   CheckDetectorOptions(o.detector);
+  CheckReconstructionOptions(o.reconstruction);
   const EvalOptions eo = EvalOptionsFromSettings(run.settings);
   const Intrinsics k = IntrinsicsOf(eo.camera);
   const RenderWorld world(scene);
@@ -206,6 +213,12 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
   }
   res.defects = FuseCracks(lifted, faces, o.fusion);
   res.score = ScoreDefects(scene.defects, sightings, res.defects, o.score);
+  if (o.reconstruction.enabled) {
+    const auto t0 = std::chrono::steady_clock::now();
+    res.reconstruction = Reconstruct(scene, run, res.defects, o.reconstruction);
+    res.reconstruction_ms = Millis(t0);
+    res.reconstruction_score = ScoreReconstruction(scene, res.reconstruction, o.reconstruction);
+  }
   if (out_dir.empty()) return res;
   const std::filesystem::path d(out_dir);
   nlohmann::ordered_json fr;
@@ -215,6 +228,7 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
   fr["frames"] = frames_json;
   WriteFileAtomic((d / "frames.json").string(), DumpPretty(fr));
   WriteFileAtomic((d / "defects.json").string(), DumpPretty(DefectsToJson(res.defects)));
+  if (o.reconstruction.enabled) WriteReconstructionPly(res.reconstruction, out_dir);
   WriteFileAtomic((d / "inspection.json").string(), DumpPretty(InspectionToJson(res, o)));
   WriteFileAtomic((d / "report.html").string(),
                   InspectionReportHtml(scene, world, k, res, o, {scene_name, run_name}));
@@ -234,8 +248,10 @@ nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const Inspect
   j["frames"] = r.captures.size();
   j["defects"] = r.defects.size();
   j["score"] = ScoreToJson(r.score, o.score);
+  j["reconstruction"] = ReconstructionScoreToJson(r.reconstruction_score);
   j["timing_ms"] = {{"render_median", MedianOf(r.render_ms)},
-                    {"detect_median", MedianOf(r.detect_ms)}};
+                    {"detect_median", MedianOf(r.detect_ms)},
+                    {"reconstruction", r.reconstruction_ms}};
   return j;
 }
 

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "imaging/frame_render.h"
+#include "inspect/recon_scoring.h"
+#include "inspect/reconstruction.h"
 #include "inspect/scoring.h"
 #include "world/plan.h"
 
@@ -23,10 +25,11 @@ struct InspectOptions {
   DetectorOptions detector;
   FusionOptions fusion;
   ScoreOptions score;
+  ReconstructionOptions reconstruction;
 };
 
 nlohmann::ordered_json InspectOptionsToJson(const InspectOptions& o);
-/// Reads the keys present (sections render, detector, fusion, score); throws
+/// Reads the keys present (sections render, detector, fusion, score, reconstruction); throws
 /// std::runtime_error "section.key: what is wrong", also for an unknown key.
 InspectOptions InspectOptionsFromJson(const nlohmann::json& j, const InspectOptions& base = {});
 
@@ -56,15 +59,19 @@ struct InspectionResult {
   std::vector<Defect> defects;
   InspectionScore score;
   std::vector<double> render_ms, detect_ms;  ///< per frame, wall clock
+  Reconstruction reconstruction;             ///< empty when options.reconstruction.enabled is off
+  ReconstructionScore reconstruction_score;
+  double reconstruction_ms = 0.0;  ///< LiDAR, cleaning, meshing, colouring, wall clock
 };
 
 /// Called after each frame with (done, total).
 using InspectProgress = std::function<void(int, int)>;
 
 /// Runs the whole product. With a non-empty out_dir, writes there (atomically, each file):
-/// the frames' PNGs (write_images), frames.json, defects.json, inspection.json (settings,
-/// score, timings) and report.html (report_html.h; its heading names scene_name and
-/// run_name). The camera and camera_rate_hz come from the run's settings.
+/// the frames' PNGs (write_images), frames.json, defects.json, cloud.ply and mesh.ply (the
+/// reconstruction, unless it is off), inspection.json (settings, score, timings) and
+/// report.html (report_html.h; its heading names scene_name and run_name). The camera and
+/// camera_rate_hz come from the run's settings.
 InspectionResult RunInspection(const Scene& scene, const Run& run, const InspectOptions& options,
                                const std::string& out_dir, const InspectProgress& progress = {},
                                const std::string& scene_name = "",
