@@ -183,6 +183,39 @@ function tube(flat, radius, material) {
   return mesh;
 }
 
+// The inspection's layers (asip inspect): the reconstruction (flat positions, per-vertex red
+// flags, triangle indices) and the fused defects as polylines that a click describes. With a
+// reconstruction the coverage and the walls start hidden, as they lie on the same surfaces.
+if (data.reconstruction) {
+  const r = data.reconstruction;
+  const n = r.positions.length / 3;
+  const col = new Float32Array(3 * n);
+  const grey = new THREE.Color('#b4b4b4'), red = new THREE.Color('#dc1e1e');
+  for (let i = 0; i < n; ++i) (r.red[i] ? red : grey).toArray(col, 3 * i);
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute('position', new THREE.BufferAttribute(new Float32Array(r.positions), 3));
+  geo.setAttribute('color', new THREE.BufferAttribute(col, 3));
+  geo.setIndex(new THREE.BufferAttribute(new Uint32Array(r.triangles), 1));
+  geo.computeVertexNormals();
+  group('reconstruction').add(new THREE.Mesh(geo, new THREE.MeshLambertMaterial(
+      { vertexColors: true, side: THREE.DoubleSide })));
+  for (const name of ['cells', 'columns', 'gsd', 'walls']) {
+    if (layers[name]) layers[name].visible = false;
+  }
+}
+const defectMeshes = [];
+if (data.defects && data.defects.length > 0) {
+  const g = group('defects');
+  const material = new THREE.MeshBasicMaterial({ color: '#dc1e1e' });
+  for (const d of data.defects) {
+    if (d.points.length < 6) continue;
+    const mesh = tube(d.points, 0.02, material);
+    mesh.userData.defect = d;
+    g.add(mesh);
+    defectMeshes.push(mesh);
+  }
+}
+
 const flown = data.trajectory.length > 0;
 if (data.path.length >= 6) {
   const g = group('path');
@@ -311,6 +344,42 @@ if (layers.trajectory) {
   entry('flown trajectory', { fill: css('trajectory'), kind: 'line' }, ['trajectory']);
 }
 entry('start', { fill: '#000000', kind: 'line' }, ['start']);
+if (layers.reconstruction) {
+  entry('reconstruction (LiDAR, Poisson mesh)', { fill: '#b4b4b4' }, ['reconstruction']);
+}
+if (layers.defects) {
+  entry('defects found (click one)', { fill: '#dc1e1e', kind: 'line' }, ['defects']);
+}
+
+// A click on a defect shows its figures under the legend's entries.
+const info = document.createElement('div');
+info.id = 'defect-info';
+info.style.marginTop = '6px';
+entries.after(info);
+function describe(d) {
+  info.textContent = `defect ${d.id}: ${d.length_m.toFixed(3)} m long, ` +
+                     `${d.width_mm.toFixed(2)} mm wide, confidence ${d.confidence.toFixed(3)}, ` +
+                     `frames ${d.frames.join(', ')}`;
+}
+window.ASIP_DESCRIBE = (id) => {
+  const d = (data.defects || []).find((x) => x.id === id);
+  if (d) describe(d);
+  return info.textContent;
+};
+{
+  const ray = new THREE.Raycaster(), ndc = new THREE.Vector2();
+  let down = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  renderer.domElement.addEventListener('pointerup', (e) => {
+    if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;  // a drag
+    const box = renderer.domElement.getBoundingClientRect();
+    ndc.set(((e.clientX - box.left) / box.width) * 2 - 1,
+            -((e.clientY - box.top) / box.height) * 2 + 1);
+    ray.setFromCamera(ndc, camera);
+    const hits = layers.defects && layers.defects.visible ? ray.intersectObjects(defectMeshes) : [];
+    if (hits.length > 0) describe(hits[0].object.userData.defect);
+  });
+}
 
 const metrics = document.getElementById('metrics');
 for (const line of data.metrics) {

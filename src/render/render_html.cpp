@@ -197,6 +197,13 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
 
 std::string RenderHtmlViewer(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
                              const HtmlViewerOptions& options) {
+  const std::string title = options.title.empty() ? "asip: 3D view" : options.title;
+  HtmlViewerOptions o = options;
+  o.title = title;
+  return HtmlViewerPage(ViewerData(scene, input, eval, o), title);
+}
+
+std::string HtmlViewerPage(const nlohmann::ordered_json& data, const std::string& title) {
   if (!viewer_assets::Embedded()) {
     throw InputError(
         "this asip is built without the 3D viewer (ASIP_BUILD_VIEWER=OFF): render .svg or .png");
@@ -205,14 +212,11 @@ std::string RenderHtmlViewer(const Scene& scene, const PlanOrRun* input, const E
   for (const viewer_assets::Module& m : viewer_assets::Modules()) {
     modules[std::string(m.specifier)] = std::string(m.text);
   }
-  const std::string title = options.title.empty() ? "asip: 3D view" : options.title;
-  HtmlViewerOptions o = options;
-  o.title = title;
   // The template's placeholders, filled in one pass (no inserted text is searched again).
   const std::pair<std::string, std::string> fills[] = {
       {"@ASIP_TITLE@", EscapeMarkup(title)},
       {"@ASIP_MODULES@", JsonForScript(modules)},
-      {"@ASIP_DATA@", JsonForScript(ViewerData(scene, input, eval, o))},
+      {"@ASIP_DATA@", JsonForScript(data)},
       {"@ASIP_SCRIPT@", std::string(viewer_assets::ViewerScript())},
   };
   const std::string_view page = viewer_assets::PageTemplate();

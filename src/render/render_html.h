@@ -40,6 +40,10 @@ nlohmann::ordered_json ViewerData(const Scene& scene, const PlanOrRun* input,
 std::string RenderHtmlViewer(const Scene& scene, const PlanOrRun* input, const EvalOptions& eval,
                              const HtmlViewerOptions& options = {});
 
+/// The page of RenderHtmlViewer around any viewer data (ViewerData with more layers added);
+/// throws InputError when the build has no viewer.
+std::string HtmlViewerPage(const nlohmann::ordered_json& data, const std::string& title);
+
 /// JSON text safe inside an HTML <script> element: every '<' written as \u003c.
 std::string JsonForScript(const nlohmann::ordered_json& j);
 
