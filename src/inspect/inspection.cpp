@@ -249,9 +249,12 @@ nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const Inspect
   j["defects"] = r.defects.size();
   j["score"] = ScoreToJson(r.score, o.score);
   j["reconstruction"] = ReconstructionScoreToJson(r.reconstruction_score);
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  for (const auto& [name, ms] : r.reconstruction.stage_ms) stages[name] = ms;
   j["timing_ms"] = {{"render_median", MedianOf(r.render_ms)},
                     {"detect_median", MedianOf(r.detect_ms)},
-                    {"reconstruction", r.reconstruction_ms}};
+                    {"reconstruction", r.reconstruction_ms},
+                    {"reconstruction_stages", stages}};
   return j;
 }
 

@@ -5,10 +5,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <random>
 #include <stdexcept>
 
+#include "eval/evaluate.h"
 #include "sensing/camera.h"
+#include "sensing/depth_camera.h"
 #include "sensing/lidar.h"
 #include "sim/sim_options.h"
 
@@ -18,11 +21,22 @@ namespace {
 // The range noise of the regenerated scans when neither the options nor the run set one, m.
 constexpr double kDefaultNoiseStd = 0.02;
 
-const std::vector<std::string> kKeys = {
-    "enabled",           "sample_every",       "noise_std_m",        "seed",
-    "voxel_m",           "outlier_neighbours", "outlier_std_ratio",  "normal_radius_m",
-    "normal_neighbours", "poisson_depth",      "density_trim",       "defect_radius_m",
-    "viewer_triangles",  "completeness_m",     "completeness_cell_m"};
+const std::vector<std::string> kKeys = {"enabled",
+                                        "sample_every",
+                                        "depth_camera",
+                                        "noise_std_m",
+                                        "seed",
+                                        "voxel_m",
+                                        "outlier_neighbours",
+                                        "outlier_std_ratio",
+                                        "normal_radius_m",
+                                        "normal_neighbours",
+                                        "poisson_depth",
+                                        "density_trim",
+                                        "defect_radius_m",
+                                        "viewer_triangles",
+                                        "completeness_m",
+                                        "completeness_cell_m"};
 
 // Distance from p to the 3D segment [a, b], m.
 double SegmentDistance3(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -41,11 +55,16 @@ double SimSetting(const Run& run, const char* key, double fallback) {
   return sim.at(key).get<double>();
 }
 
+double MsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
 }  // namespace
 
 nlohmann::ordered_json ReconstructionOptionsToJson(const ReconstructionOptions& o) {
   return {{"enabled", o.enabled},
           {"sample_every", o.sample_every},
+          {"depth_camera", o.depth_camera},
           {"noise_std_m", o.noise_std_m},
           {"seed", o.seed},
           {"voxel_m", o.voxel_m},
@@ -77,6 +96,10 @@ ReconstructionOptions ReconstructionOptionsFromJson(const nlohmann::json& j,
     o.enabled = j.at("enabled").get<bool>();
   }
   ReadJsonInt(j, "sample_every", 1, 1000000, &o.sample_every);
+  if (j.contains("depth_camera")) {
+    if (!j.at("depth_camera").is_boolean()) throw std::runtime_error("depth_camera: not a boolean");
+    o.depth_camera = j.at("depth_camera").get<bool>();
+  }
   ReadJsonNumber(j, "noise_std_m", -1, 1, &o.noise_std_m);
   if (j.contains("seed")) {
     if (!j.at("seed").is_number_unsigned()) {
@@ -123,21 +146,32 @@ LidarCloud RegenerateLidar(const Scene& scene, const Run& run, const Reconstruct
       static_cast<int>(SimSetting(run, "lidar_vertical_beams", defaults.lidar_vertical_beams));
   model.noise_std_m =
       o.noise_std_m >= 0 ? o.noise_std_m : SimSetting(run, "lidar_noise_std_m", kDefaultNoiseStd);
+  DepthCameraModel depth =
+      DepthFromCamera(EvalOptionsFromSettings(run.settings).camera,
+                      static_cast<int>(SimSetting(run, "depth_width", defaults.depth_width)),
+                      static_cast<int>(SimSetting(run, "depth_height", defaults.depth_height)));
+  depth.noise_std_m = model.noise_std_m;
   const RayCaster world = BuildSensorWorld(scene, WorldKind::kTrue);
   std::mt19937_64 rng(o.seed);
   LidarCloud out;
   out.noise_std_m = model.noise_std_m;
   out.horizontal_beams = model.horizontal_beams;
   out.vertical_beams = model.vertical_beams;
-  for (size_t i = 0; i < run.trajectory.size(); i += o.sample_every) {
-    const TrajectorySample& s = run.trajectory[i];
-    const Scan scan = SimulateLidar(world, CameraPose{s.p, s.yaw, 0.0}, model, &rng);
+  auto add = [&out](const Scan& scan) {
     for (size_t k = 0; k < scan.points.size(); ++k) {
       if (!scan.hit[k]) continue;
       out.points.push_back(scan.points[k]);
       out.origins.push_back(scan.origin);
     }
     ++out.scans;
+  };
+  for (size_t i = 0; i < run.trajectory.size(); i += o.sample_every) {
+    const CameraPose pose{run.trajectory[i].p, run.trajectory[i].yaw, 0.0};
+    add(SimulateLidar(world, pose, model, &rng));
+    if (o.depth_camera) {
+      add(SimulateDepth(world, pose, depth, &rng));
+      ++out.depth_frames;
+    }
   }
   return out;
 }
@@ -145,13 +179,18 @@ LidarCloud RegenerateLidar(const Scene& scene, const Run& run, const Reconstruct
 Reconstruction Reconstruct(const Scene& scene, const Run& run, const std::vector<Defect>& defects,
                            const ReconstructionOptions& o) {
   CheckReconstructionOptions(o);
+  auto t0 = std::chrono::steady_clock::now();
   const LidarCloud lidar = RegenerateLidar(scene, run, o);
+  const double lidar_ms = MsSince(t0);
   Reconstruction r = BuildReconstruction(lidar, o);
+  r.stage_ms.insert(r.stage_ms.begin(), {"lidar", lidar_ms});
+  t0 = std::chrono::steady_clock::now();
   r.scans = lidar.scans;
   r.noise_std_m = lidar.noise_std_m;
   r.red_points = ColourByDefects(defects, o.defect_radius_m, &r.cloud);
   r.red_vertices = ColourByDefects(defects, o.defect_radius_m, &r.mesh);
   ColourByDefects(defects, o.defect_radius_m, &r.viewer_mesh);
+  r.stage_ms.emplace_back("colour", MsSince(t0));
   return r;
 }
 

@@ -8,6 +8,8 @@
 #include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "inspect/defect_fusion.h"
@@ -18,11 +20,15 @@ namespace asip {
 
 /// Every setting of the reconstruction (the `reconstruction` section of the inspect options).
 struct ReconstructionOptions {
-  bool enabled = true;             ///< build and write the reconstruction
-  int sample_every = 2;            ///< a LiDAR scan at every N-th trajectory sample
+  bool enabled = true;   ///< build and write the reconstruction
+  int sample_every = 2;  ///< a LiDAR scan at every N-th trajectory sample
+  /// Also the depth camera's returns at those samples (the simulator's depth_width x
+  /// depth_height rays over the camera's field of view, level): they see the bottom of the
+  /// walls that the LiDAR's lowest ring (7 deg below the horizon) reaches only from afar.
+  bool depth_camera = true;
   double noise_std_m = -1;         ///< range noise std, m; < 0: the run's (settings.sim), else 0.02
   uint64_t seed = 1;               ///< the range noise stream
-  double voxel_m = 0.03;           ///< voxel grid of the down-sampling, m
+  double voxel_m = 0.05;           ///< voxel grid of the down-sampling, m
   int outlier_neighbours = 20;     ///< neighbours of the statistical outlier removal
   double outlier_std_ratio = 2.0;  ///< points this many stds beyond the mean distance go
   double normal_radius_m = 0.15;   ///< search radius of the normals, m
@@ -48,12 +54,15 @@ struct LidarCloud {
   int scans = 0;
   double noise_std_m = 0.0;  ///< the range noise the scans were drawn with, m
   int horizontal_beams = 0, vertical_beams = 0;
+  int depth_frames = 0;  ///< depth camera frames among the scans
 };
 
 /// The run's LiDAR (settings.sim: lidar_horizontal_beams, lidar_vertical_beams,
 /// lidar_noise_std_m; the simulator's defaults where absent) scanned from every sample_every-th
 /// trajectory sample (position and yaw, sensor level) against the true world (walls,
-/// obstacles, floor, ceiling). Deterministic: the noise is drawn from options.seed.
+/// obstacles, floor, ceiling), and with depth_camera the run's depth camera (settings.camera,
+/// settings.sim depth_width x depth_height) from the same poses. Deterministic: the noise is
+/// drawn from options.seed.
 LidarCloud RegenerateLidar(const Scene& scene, const Run& run, const ReconstructionOptions& o);
 
 /// A coloured point set or triangle mesh (points only when triangles is empty).
@@ -73,6 +82,9 @@ struct Reconstruction {
   int raw_points = 0;                    ///< their returns
   double noise_std_m = 0.0;              ///< their range noise, m
   int red_points = 0, red_vertices = 0;  ///< cloud points and mesh vertices on a defect
+  /// Wall-clock time of each stage, ms: lidar, clean (voxel grid and outliers), normals,
+  /// poisson (meshing and trimming), decimate (the viewer's copy), colour.
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 /// Throws std::invalid_argument naming the option when a value cannot be used.

@@ -6,7 +6,7 @@
 #include <open3d/utility/Logging.h>
 
 #include <algorithm>
-#include <limits>
+#include <chrono>
 #include <memory>
 
 #include "inspect/reconstruction.h"
@@ -58,6 +58,14 @@ void TrimByDensity(const std::vector<double>& density, double trim,
   mesh->RemoveVerticesByMask(remove);
 }
 
+// Milliseconds since *t, and *t set to now.
+double Lap(std::chrono::steady_clock::time_point* t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
+  *t = now;
+  return ms;
+}
+
 }  // namespace
 
 Reconstruction BuildReconstruction(const LidarCloud& cloud, const ReconstructionOptions& o) {
@@ -66,27 +74,33 @@ Reconstruction BuildReconstruction(const LidarCloud& cloud, const Reconstruction
   Reconstruction r;
   r.raw_points = static_cast<int>(cloud.points.size());
   if (cloud.points.empty()) return r;
+  auto t = std::chrono::steady_clock::now();
   const open3d::geometry::PointCloud raw = ToOpen3d(cloud);
   const std::shared_ptr<open3d::geometry::PointCloud> down = raw.VoxelDownSample(o.voxel_m);
   auto [clean, kept] = down->RemoveStatisticalOutliers(static_cast<size_t>(o.outlier_neighbours),
                                                        o.outlier_std_ratio);
+  r.stage_ms.emplace_back("clean", Lap(&t));
   clean->EstimateNormals(
       open3d::geometry::KDTreeSearchParamHybrid(o.normal_radius_m, o.normal_neighbours), true);
   r.cloud = CloudOf(*clean);
+  r.stage_ms.emplace_back("normals", Lap(&t));
   if (clean->points_.size() < 4) return r;
   auto [mesh, density] = open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(
       *clean, static_cast<size_t>(o.poisson_depth), 0.0f, 1.1f, false, 1);
   TrimByDensity(density, o.density_trim, mesh.get());
   mesh->RemoveUnreferencedVertices();
   r.mesh = MeshOf(*mesh);
-  if (static_cast<int>(mesh->triangles_.size()) > o.viewer_triangles) {
-    const auto small = mesh->SimplifyQuadricDecimation(
-        o.viewer_triangles, std::numeric_limits<double>::infinity(), 1.0);
+  r.stage_ms.emplace_back("poisson", Lap(&t));
+  r.viewer_mesh = r.mesh;
+  // The viewer's copy: vertex clustering (linear time) on cells grown until the triangle
+  // count fits; each cell's vertices are pooled into their mean.
+  for (double cell = 2 * o.voxel_m;
+       static_cast<int>(r.viewer_mesh.triangles.size()) > o.viewer_triangles; cell *= 1.5) {
+    const auto small = mesh->SimplifyVertexClustering(cell);
     small->RemoveUnreferencedVertices();
     r.viewer_mesh = MeshOf(*small);
-  } else {
-    r.viewer_mesh = r.mesh;
   }
+  r.stage_ms.emplace_back("decimate", Lap(&t));
   return r;
 }
 

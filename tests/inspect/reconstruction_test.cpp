@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
 #include "inspect/inspection.h"
@@ -42,19 +43,27 @@ ReconstructionOptions Exact() {
 
 TEST(RegenerateLidar, ExactReturnsLieOnTheTrueSurfaces) {
   const Scene scene = BoxRoom();
-  const LidarCloud c = RegenerateLidar(scene, FewPoses(), Exact());
+  ReconstructionOptions o = Exact();
+  o.depth_camera = false;
+  const LidarCloud c = RegenerateLidar(scene, FewPoses(), o);
   EXPECT_EQ(c.scans, 3);
+  EXPECT_EQ(c.depth_frames, 0);
   EXPECT_EQ(c.horizontal_beams, 180);
   EXPECT_EQ(c.vertical_beams, 24);
   // Every ray of a closed room returns: 3 scans x 180 x 24 beams.
   ASSERT_EQ(c.points.size(), 3u * 180 * 24);
+  // With the depth camera: 3 frames of the simulator's 32 x 24 rays more.
+  const LidarCloud both = RegenerateLidar(scene, FewPoses(), Exact());
+  EXPECT_EQ(both.scans, 6);
+  EXPECT_EQ(both.depth_frames, 3);
+  ASSERT_EQ(both.points.size(), 3u * 180 * 24 + 3u * 32 * 24);
   const TrueSurfaces truth(scene);
   double worst = 0.0;
-  for (const Vec3& p : c.points) worst = std::max(worst, truth.Distance(p));
+  for (const Vec3& p : both.points) worst = std::max(worst, truth.Distance(p));
   EXPECT_LT(worst, 1e-9);
   // Each point's origin is its scan's pose.
-  EXPECT_EQ(c.origins.front(), Vec3(1.0, 1.0, 0.4));
-  EXPECT_EQ(c.origins.back(), Vec3(1.2, 2.2, 1.0));
+  EXPECT_EQ(both.origins.front(), Vec3(1.0, 1.0, 0.4));
+  EXPECT_EQ(both.origins.back(), Vec3(1.2, 2.2, 1.0));
 }
 
 TEST(RegenerateLidar, NoiseFromTheOptionsTheRunOrTheDefault) {
@@ -90,26 +99,32 @@ TEST(BuildReconstruction, CleanCloudAndMeshStayOnTheWalls) {
   EXPECT_LT(QuantileOf(cloud_d, 0.95), 0.005);
   // The octree of depth 7 over the 4 m room has 3.5 cm cells.
   EXPECT_LT(QuantileOf(mesh_d, 0.95), 0.03);
-  // Normals face the sensors: on the ceiling (z = 2.5), away from the walls, they point down.
-  int ceiling = 0, down = 0;
+  // Normals face the sensors: on the ceiling (z = 2.5), away from the walls, every one points
+  // down, and all but a few (points of one sparse ring, whose neighbours lie nearly on a line)
+  // within 26 degrees of straight down.
+  int ceiling = 0, down = 0, steep = 0;
   for (size_t i = 0; i < r.cloud.points.size(); ++i) {
     const Vec3& p = r.cloud.points[i];
     if (p.z() > 2.495 && p.x() > 0.1 && p.x() < 3.9 && p.y() > 0.1 && p.y() < 2.9) {
       ++ceiling;
-      down += r.cloud.normals[i].z() < -0.9;
+      down += r.cloud.normals[i].z() < 0;
+      steep += r.cloud.normals[i].z() < -0.9;
     }
   }
-  ASSERT_GT(ceiling, 50);
+  ASSERT_GT(ceiling, 1000);
   EXPECT_EQ(down, ceiling);
+  EXPECT_GT(steep, 0.99 * ceiling);
 }
 
 TEST(TrueSurfaces, HandComputedDistances) {
   Scene s = BoxRoom();
   s.walls.push_back(test::BlockWall(Vec2(0.5, 2.0), Vec2(1.0, 2.5)));
   const TrueSurfaces t(s);
-  EXPECT_NEAR(t.Distance(Vec3(2.0, 1.5, 1.25)), 1.25, 1e-12);  // floor and ceiling 1.25 m
-  EXPECT_NEAR(t.Distance(Vec3(0.1, 1.0, 1.25)), 0.1, 1e-12);   // wall x = 0
-  EXPECT_NEAR(t.Distance(Vec3(3.9, 2.9, 1.25)), 0.1, 1e-12);   // corner (4, 3): 0.1 to both
+  // The box's top edge (x 0.6, y 0.1 and z 0.45 away) is nearer than the floor (1.25 m).
+  EXPECT_NEAR(t.Distance(Vec3(2.0, 1.5, 1.25)), std::sqrt(0.36 + 0.01 + 0.2025), 1e-12);
+  EXPECT_NEAR(t.Distance(Vec3(1.0, 1.0, 1.25)), 1.0, 1e-12);  // walls x = 0, y = 0 at 1 m
+  EXPECT_NEAR(t.Distance(Vec3(0.1, 1.0, 1.25)), 0.1, 1e-12);  // wall x = 0
+  EXPECT_NEAR(t.Distance(Vec3(3.9, 2.9, 1.25)), 0.1, 1e-12);  // corner (4, 3): 0.1 to both
   // Above the box (top at 0.8 m), 0.3 m over its centre.
   EXPECT_NEAR(t.Distance(Vec3(2.9, 1.9, 1.1)), 0.3, 1e-12);
   // Beside the box's corner (2.6, 1.6) at its mid height: 0.3 and 0.4 off it.
