@@ -58,7 +58,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)          # PNG figures
 # Open3D (libopen3d-dev): the reconstruction's down-sampling, outlier removal, normals and
 # Poisson meshing; linked into asip_inspect alone (src/inspect/reconstruction_open3d.cpp is
 # the one file that includes it).
-find_package(Open3D 0.16 REQUIRED)
+find_package(Open3D REQUIRED)  # Debian 12: 0.16 (its config accepts only its exact version)
 # LBFGS++ (liblbfgspp-dev) is header-only: <LBFGS.h> on the default include path.
 
 # One static library per folder of src/, each linking only the layers below it. The order

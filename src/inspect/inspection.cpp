@@ -249,6 +249,15 @@ nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const Inspect
   j["defects"] = r.defects.size();
   j["score"] = ScoreToJson(r.score, o.score);
   j["reconstruction"] = ReconstructionScoreToJson(r.reconstruction_score);
+  if (r.reconstruction_score.present) {
+    const Reconstruction& rec = r.reconstruction;
+    j["reconstruction"]["scans"] = rec.scans;
+    j["reconstruction"]["raw_points"] = rec.raw_points;
+    j["reconstruction"]["noise_std_m"] = rec.noise_std_m;
+    j["reconstruction"]["red_points"] = rec.red_points;
+    j["reconstruction"]["red_vertices"] = rec.red_vertices;
+    j["reconstruction"]["viewer_triangles"] = rec.viewer_mesh.triangles.size();
+  }
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& [name, ms] : r.reconstruction.stage_ms) stages[name] = ms;
   j["timing_ms"] = {{"render_median", MedianOf(r.render_ms)},
