@@ -17,6 +17,7 @@
 #include "inspect/inspection.h"
 #include "render/figure.h"
 #include "render/viewer_assets.h"
+#include "render/viewer_inspection.h"
 #include "sim/mission.h"
 #include "world/generator.h"
 
@@ -69,6 +70,7 @@ void AddDemo(CLI::App& app) {
     const std::string insp = *out + "/inspection";
     const InspectionResult ir = RunInspection(scene, sim.run, io, insp, {}, scene_path, run_path);
     const nlohmann::ordered_json score = ScoreToJson(ir.score, io.score);
+    WriteInspectionViewer(scene, sim.run, ir, insp);  // "" without the viewer in the build
     // The 3D viewer, unless this build has none (-DASIP_BUILD_VIEWER=OFF).
     std::string view = "not in this build (ASIP_BUILD_VIEWER=OFF)";
     if (viewer_assets::Embedded()) {
