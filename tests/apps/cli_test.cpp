@@ -301,6 +301,13 @@ TEST_F(Cli, DemoWritesItsFiles) {
   EXPECT_TRUE(fs::exists(P("demo/run.json")));
   EXPECT_TRUE(fs::exists(P("demo/run.svg")));
   EXPECT_EQ(fs::exists(P("demo/view.html")), asip::viewer_assets::Embedded());
+  for (const char* f :
+       {"defects.json", "inspection.json", "report.html", "cloud.ply", "mesh.ply"}) {
+    EXPECT_TRUE(fs::exists(P("demo/inspection/") + f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(P("demo/inspection/frame_0000.png")));  // no frame images
+  EXPECT_EQ(fs::exists(P("demo/inspection/viewer.html")), asip::viewer_assets::Embedded());
+  EXPECT_NE(r.out.find("against the scene's 10 cracks"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" 0 collisions"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("coverage       "), std::string::npos);
 }
