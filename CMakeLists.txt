@@ -64,7 +64,7 @@ find_package(Open3D REQUIRED)  # Debian 12: 0.16 (its config accepts only its ex
 # One static library per folder of src/, each linking only the layers below it. The order
 # below is the layer order: a file may include headers of its own folder and of folders
 # earlier in this list, never of a later one (scripts/check-layers checks it in CI).
-#   common    errors, whole-file reading, atomic writing
+#   common    errors, whole-file reading, atomic writing, markup escaping
 #   geometry  polygons, raycasting, spatial indexes
 #   world     scenes, plans, runs, free-space grids, the scene generator
 #   formats   file formats: scene / plan / run JSON, DXF, ROS maps, CSV and QGroundControl export

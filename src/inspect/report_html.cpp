@@ -7,34 +7,12 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "common/markup.h"
 #include "imaging/frame_io.h"
 #include "imaging/pinhole.h"
 
 namespace asip {
 namespace {
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // The defect's points projected into a frame: pixel (u, v) of those in front and in the image.
 std::vector<Vec2> InImage(const Intrinsics& k, const CameraPose& pose, const std::vector<Vec3>& pts,
@@ -154,7 +132,7 @@ std::string ScoreSection(const InspectionResult& r, const InspectOptions& o) {
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.4f}</td><td>{:.4f}</td>"
         "<td>{:.3f}</td></tr>\n",
-        Escape(c["class"].get<std::string>()), c["cracks"].get<int>(), c["found"].get<int>(),
+        EscapeMarkup(c["class"].get<std::string>()), c["cracks"].get<int>(), c["found"].get<int>(),
         c["recall"].get<double>(), c["localisation_median_m"].get<double>(),
         c["localisation_p95_m"].get<double>(), c["length_error_median_m"].get<double>());
   }
@@ -184,7 +162,7 @@ std::string InspectionReportHtml(const Scene& scene, const RenderWorld& world, c
   h += fmt::format(
       "<h1>Inspection report</h1>\n<p>Scene <code>{}</code>, run <code>{}</code>: {} frames, "
       "{} defects. Render {:.1f} ms, detection {:.1f} ms per frame (median).</p>\n",
-      Escape(sources.scene), Escape(sources.run), r.captures.size(), r.defects.size(),
+      EscapeMarkup(sources.scene), EscapeMarkup(sources.run), r.captures.size(), r.defects.size(),
       MedianOf(r.render_ms), MedianOf(r.detect_ms));
   h += "<h2>Defects on the walls (top view, north up)</h2>\n" + TopView(world, r, ro);
   h += "<h2>Defects</h2>\n<table><tr><th>id</th><th>centre x, y, z m</th><th>length m</th>"

@@ -8,7 +8,7 @@
 #include "common/error.h"
 #include "render/figure.h"
 #include "render/figure_layout.h"
-#include "render/markup.h"
+#include "common/markup.h"
 #include "render/viewer_assets.h"
 #include "render/viewer_mesh.h"
 #include "world/solids.h"

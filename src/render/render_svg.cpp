@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "render/markup.h"
+#include "common/markup.h"
 
 namespace asip {
 namespace {

@@ -1,6 +1,6 @@
 // Text in SVG and HTML markup: the four characters that would end or open markup become
 // entities, everything else (UTF-8 included) stays as it is.
-#include "render/markup.h"
+#include "common/markup.h"
 
 #include <gtest/gtest.h>
 

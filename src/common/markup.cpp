@@ -1,5 +1,5 @@
 // Text placed in SVG or HTML markup (see markup.h).
-#include "render/markup.h"
+#include "common/markup.h"
 
 namespace asip {
 
