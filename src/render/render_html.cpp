@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/markup.h"
 #include "render/figure.h"
 #include "render/figure_layout.h"
-#include "common/markup.h"
 #include "render/viewer_assets.h"
 #include "render/viewer_mesh.h"
 #include "world/solids.h"
