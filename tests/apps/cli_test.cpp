@@ -1,13 +1,12 @@
 // The asip program as a user meets it: exit statuses, one-line errors, no half-written
 // outputs, byte-identical generation, and evaluate / render / demo on small hand-made files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "apps/asip_program.h"
 #include "render/viewer_assets.h"
 #include "testing/files.h"
 
@@ -15,26 +14,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = asip::test::ProgramResult;
 
 using asip::test::Slurp;
 
 class Cli : public ::testing::Test {
  protected:
-  Result Run(const std::string& args) {
-    const fs::path out = P("stdout.txt"), err = P("stderr.txt");
-    const std::string cmd = std::string(ASIP_BIN) + " " + args + " >" + out.string() + " 2>" +
-                            err.string() + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = Slurp(out);
-    r.err = Slurp(err);
-    return r;
-  }
+  Result Run(const std::string& args) { return asip::test::RunAsip(args, dir_); }
   std::string P(const std::string& name) const { return dir_.File(name); }
   void Write(const std::string& name, const std::string& text) const { dir_.Write(name, text); }
   // Checks the SPEC's error behaviour: status 2, exactly one line on stderr, with `text`.

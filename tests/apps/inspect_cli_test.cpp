@@ -3,12 +3,11 @@
 // file, the index, the report and nothing else, finds the crack and scores it; a plan in place
 // of the run is refused with its one-line error and no output folder.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "apps/asip_program.h"
 #include "testing/files.h"
 
 namespace {
@@ -17,10 +16,7 @@ namespace fs = std::filesystem;
 using asip::test::Slurp;
 using Json = nlohmann::json;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = asip::test::ProgramResult;
 
 const char* kRoom = R"({"format": "asip-scene/1", "wall_height": 2.5,
   "boundary": [[0,0],[6,0],[6,4],[0,4]], "start": [1,2,1],
@@ -29,13 +25,7 @@ const char* kRoom = R"({"format": "asip-scene/1", "wall_height": 2.5,
 class InspectCli : public ::testing::Test {
  protected:
   void SetUp() override { dir_.Write("s.json", kRoom); }
-  Result Run(const std::string& args) {
-    const std::string out = P("stdout.txt"), err = P("stderr.txt");
-    const std::string cmd =
-        std::string(ASIP_BIN) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-  }
+  Result Run(const std::string& args) { return asip::test::RunAsip(args, dir_); }
   std::string P(const std::string& name) const { return dir_.File(name); }
   const asip::test::TempDir dir_{"asip_inspect_" + asip::test::TestName()};
 };

@@ -3,13 +3,12 @@
 // last one landed), one QGroundControl mission per sortie with its file names, the coloured
 // sorties in the figure, a plan without sorties unchanged, and the one-line errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "apps/asip_program.h"
 #include "testing/files.h"
 
 namespace {
@@ -18,10 +17,7 @@ namespace fs = std::filesystem;
 using asip::test::Slurp;
 using Json = nlohmann::json;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = asip::test::ProgramResult;
 
 // A 12 x 4 m corridor, take-off at one end, a landing point at the other.
 const char* kCorridor = R"({"format": "asip-scene/1", "wall_height": 2.0,
@@ -30,13 +26,7 @@ const char* kCorridor = R"({"format": "asip-scene/1", "wall_height": 2.0,
 class SortiesCli : public ::testing::Test {
  protected:
   void SetUp() override { dir_.Write("c.json", kCorridor); }
-  Result Run(const std::string& args) {
-    const std::string out = P("stdout.txt"), err = P("stderr.txt");
-    const std::string cmd =
-        std::string(ASIP_BIN) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-  }
+  Result Run(const std::string& args) { return asip::test::RunAsip(args, dir_); }
   std::string P(const std::string& name) const { return dir_.File(name); }
   const asip::test::TempDir dir_{"asip_sorties_" + asip::test::TestName()};
 };
