@@ -166,6 +166,9 @@ void AddBenchMissions(CLI::App& bench) {
     cmd->add_option("--reserve", a->reserve,
                     "With --max-flight-s: share kept in reserve (default 0.2)")
         ->check(CLI::Range(0.0, 0.9));
+    cmd->add_flag("--abort-resume", a->o.abort_resume,
+                  "Also fly each mission aborted at a random point and resumed: the resumed "
+                  "run's coverage against the whole flight's");
     cmd->callback([a] { Run(*a, false); });
   }
   {

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "config/plan_source.h"
@@ -13,6 +14,7 @@
 #include "formats/scene_json.h"
 #include "progress.h"
 #include "sim/mission.h"
+#include "sim/resume.h"
 
 namespace asip::cli {
 
@@ -20,7 +22,7 @@ void AddSimulate(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("simulate", "Closed-loop flight in the true world (obstacles included)");
   struct Args {
-    std::string scene, plan, out, sim_config;
+    std::string scene, plan, out, sim_config, resume;
     bool no_adapt = false;
     bool quiet = false, no_timing = false;
     SimOptions flags;  // the flags' values; the library's defaults until given
@@ -29,8 +31,16 @@ void AddSimulate(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1)")->required();
-  cmd->add_option("--plan", a->plan,
-                  "Plan to fly (asip-plan/1); default: plan the scene with asip");
+  auto* plan_opt = cmd->add_option("--plan", a->plan,
+                                   "Plan to fly (asip-plan/1); default: plan the scene with asip");
+  cmd->add_option("--resume", a->resume,
+                  "Interrupted run (asip-run/1) to continue: its plan's viewpoints not yet "
+                  "visited or skipped, flown from where it stopped with its settings.sim; the "
+                  "output is the whole mission")
+      ->excludes(plan_opt);
+  cmd->add_option("--abort-at-s", a->flags.limits.abort_at_s,
+                  "Abort the mission at this mission time [s] (as an operator would)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--sim-config", a->sim_config,
                   "JSON simulator options (the keys of a run's settings.sim); the flags below "
                   "override them");
@@ -62,8 +72,12 @@ void AddSimulate(CLI::App& app) {
   cmd->add_option("--out", a->out, "Output run file (asip-run/1)")->required();
   cmd->callback([a, cmd] {
     const Scene scene = LoadScene(a->scene);
-    // The file's options, then the flags given on the command line.
-    SimOptions so = LoadSimOptions(a->sim_config);
+    // The resumed run's options, or the defaults; then the file's options and the flags given
+    // on the command line.
+    std::optional<Run> resumed;
+    if (!a->resume.empty()) resumed = LoadRun(a->resume);
+    SimOptions so = LoadSimOptions(a->sim_config,
+                                   resumed ? ResumeOptionsOf(*resumed, a->resume) : SimOptions{});
     const auto given = [cmd](const char* flag) { return cmd->count(flag) > 0; };
     const SimOptions& f = a->flags;
     if (given("--view-adaptation")) so.view.adaptation = ParseViewAdaptation(a->view);
@@ -73,13 +87,16 @@ void AddSimulate(CLI::App& app) {
     if (given("--first-viewpoint")) so.limits.first_viewpoint = f.limits.first_viewpoint;
     if (given("--lidar-noise-m")) so.sensors.lidar_noise_std_m = f.sensors.lidar_noise_std_m;
     if (given("--seed")) so.sensors.noise_seed = f.sensors.noise_seed;
-    const Plan plan = LoadOrMakePlan(scene, a->plan);
+    if (given("--abort-at-s")) so.limits.abort_at_s = f.limits.abort_at_s;
+    if (resumed) ResumePointOf(*resumed, a->resume);  // its errors before any planning
+    const Plan plan = resumed ? *resumed->plan : LoadOrMakePlan(scene, a->plan);
     std::unique_ptr<ProgressBar> bar;  // made as the flight starts, over its viewpoints
     so.progress = [&bar, a](size_t done, size_t total) {
       if (!bar) bar = std::make_unique<ProgressBar>("simulate", total, a->quiet);
       bar->Update(done);
     };
-    SimResult r = RunMission(scene, plan, so);
+    SimResult r =
+        resumed ? ResumeMission(scene, *resumed, a->resume, so) : RunMission(scene, plan, so);
     bar.reset();  // its final line before the summary
     const RunMetrics m = FillRunMetrics(scene, &r);
     if (a->no_timing) OmitTimings(&r.run);
@@ -92,8 +109,23 @@ void AddSimulate(CLI::App& app) {
         m.unreachable_viewpoints, plan.viewpoints.size(), m.wall_time_s, rtf);
     if (r.battery.on) std::cout << "  " << FormatBatteryLog(r.battery) << "\n";
     if (!r.stop_reason.empty()) std::cout << "  stopped: " << r.stop_reason << "\n";
+    if (resumed) {
+      const ResumeRecord& x = r.resumes.back();
+      std::cout << fmt::format(
+          "  resumed at {:.1f} s from ({:.2f}, {:.2f}, {:.2f}): {} viewpoints left\n", x.t, x.p.x(),
+          x.p.y(), x.p.z(), x.viewpoints_left);
+    }
+    // The skips of their own one by one; those the mission's stop left, in one line.
+    size_t not_flown = 0;
     for (const Unreachable& u : r.unreachable) {
-      std::cout << fmt::format("  viewpoint {}: {}\n", u.viewpoint, u.reason);
+      if (!r.stop_reason.empty() && u.reason == r.stop_reason) {
+        ++not_flown;
+      } else {
+        std::cout << fmt::format("  viewpoint {}: {}\n", u.viewpoint, u.reason);
+      }
+    }
+    if (not_flown > 0) {
+      std::cout << fmt::format("  {} viewpoints not flown: the mission stopped\n", not_flown);
     }
   });
 }

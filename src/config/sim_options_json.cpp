@@ -178,6 +178,7 @@ Json KnownKeys() {
   Json known = SimOptionsToJson(SimOptions{});
   known["faults"] = FaultOptionsToJson(FaultOptions{});
   known["battery"] = BatteryOptionsToJson(BatteryOptions{});
+  known["abort_at_s"] = 0.0;
   return known;
 }
 
@@ -219,6 +220,7 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
     Read(j, "", "first_viewpoint", 0, 2e9, &l.first_viewpoint);
     Read(j, "", "max_viewpoints", -2e9, 2e9, &l.max_viewpoints);  // < 0: all
     Read(j, "", "max_wall_time_s", 0.0, 1e7, &l.max_wall_time_s);
+    Read(j, "", "abort_at_s", 0.0, 1e7, &l.abort_at_s);
     Read(j, "", "lidar_noise_std_m", 0.0, 1.0, &so.lidar_noise_std_m);
     Read(j, "", "noise_seed", 0, kMaxUint64, &so.noise_seed);
     ReadAdaptation(j, &o.view.adaptation);
@@ -276,9 +278,18 @@ SimOptions SimOptionsFromJson(const Json& j, const std::string& file, SimOptions
   return o;
 }
 
-SimOptions LoadSimOptions(const std::string& path) {
-  if (path.empty()) return {};
-  return SimOptionsFromJson(ParseJson(ReadFileText(path), path), path);
+SimOptions LoadSimOptions(const std::string& path, const SimOptions& base) {
+  if (path.empty()) return base;
+  return SimOptionsFromJson(ParseJson(ReadFileText(path), path), path, base);
+}
+
+SimOptions ResumeOptionsOf(const Run& run, const std::string& run_file) {
+  SimOptions o;
+  if (run.settings.contains("sim")) {
+    o = SimOptionsFromJson(run.settings.at("sim"), run_file + ": settings.sim");
+  }
+  o.limits.abort_at_s = 0.0;
+  return o;
 }
 
 }  // namespace asip

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/mission.h"
+#include "world/plan.h"
 
 namespace asip {
 
@@ -19,7 +20,12 @@ namespace asip {
 /// ValidateSimOptions.
 SimOptions SimOptionsFromJson(const nlohmann::ordered_json& j, const std::string& file,
                               SimOptions base = {});
-/// Reads a config file; the defaults when path is empty.
-SimOptions LoadSimOptions(const std::string& path);
+/// Reads a config file over `base`; `base` itself when path is empty.
+SimOptions LoadSimOptions(const std::string& path, const SimOptions& base = {});
+
+/// The options an interrupted run was flown with (its settings.sim; the defaults for the keys it
+/// lacks), for resuming it: without the abort (abort_at_s 0). Throws InputError "RUN_FILE:
+/// settings.sim: KEY: what is wrong".
+SimOptions ResumeOptionsOf(const Run& run, const std::string& run_file);
 
 }  // namespace asip

@@ -46,9 +46,10 @@ RunMetrics FillRunMetrics(const Scene& truth, SimResult* result) {
               {"cluster_plans", result->cluster_plans},
               {"motion_replans", result->motion_replans},
               {"handovers", result->handovers}};
-  // What the simulator records beyond these: why it stopped early, the battery's sorties.
-  for (const char* key :
-       {"stop_reason", "sorties_flown", "early_returns", "battery_deaths", "battery", "sorties"}) {
+  // What the simulator records beyond these: why it stopped early, the battery's sorties, the
+  // resumptions.
+  for (const char* key : {"stop_reason", "sorties_flown", "early_returns", "battery_deaths",
+                          "battery", "sorties", "resumes"}) {
     if (run.metrics.contains(key)) j[key] = run.metrics[key];
   }
   run.metrics = std::move(j);

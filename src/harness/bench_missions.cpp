@@ -7,11 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
 #include "eval/run_metrics.h"
 #include "harness/soak_faults.h"
+#include "sim/resume.h"
 #include "world/flight_time.h"
 #include "world/generator.h"
 
@@ -24,6 +26,29 @@ namespace {
 int Draw(std::mt19937_64& rng, int lo, int hi) {
   const uint64_t span = static_cast<uint64_t>(hi - lo) + 1;
   return lo + static_cast<int>(rng() % span);
+}
+
+// The mission aborted at a share of `whole_s` drawn from its own stream, then resumed.
+void AbortAndResume(const Scene& scene, const Plan& plan, const SimOptions& so, double whole_s,
+                    MissionSample* s) {
+  std::mt19937_64 rng(s->scene_seed * 104723 + static_cast<uint64_t>(s->index) + 0xab07);
+  const double share = 0.1 + 0.8 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  SimOptions cut_at = so;
+  cut_at.limits.abort_at_s = std::max(share * whole_s, 1e-3);
+  s->abort_at_s = cut_at.limits.abort_at_s;
+  SimResult cut = RunMission(scene, plan, cut_at);
+  s->aborted_coverage = FillRunMetrics(scene, &cut).coverage;
+  if (cut.stop_reason.empty()) {  // it ended before the abort: nothing to resume
+    s->resumed_coverage = s->aborted_coverage;
+    s->resumed_collisions = cut.collisions;
+    s->resumed_unreachable = static_cast<int>(cut.unreachable.size());
+    return;
+  }
+  SimResult resumed = ResumeMission(scene, cut.run, "the aborted run", so);
+  const RunMetrics m = FillRunMetrics(scene, &resumed);
+  s->resumed_coverage = m.coverage;
+  s->resumed_collisions = m.collisions;
+  s->resumed_unreachable = static_cast<int>(resumed.unreachable.size());
 }
 
 void Fly(const MissionBenchOptions& o, MissionSample* s) {
@@ -93,6 +118,7 @@ void Fly(const MissionBenchOptions& o, MissionSample* s) {
   for (const SortieRecord& k : r.battery.sorties) {
     s->max_sortie_s = std::max(s->max_sortie_s, k.flight_time_s);
   }
+  if (o.abort_resume) AbortAndResume(scene, plan, so, r.sim_time_s, s);
   if (o.keep_runs) {
     OmitTimings(&r.run);
     s->run = std::move(r.run);

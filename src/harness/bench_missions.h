@@ -40,6 +40,10 @@ struct MissionBenchOptions {
   /// Soak: per mission a random draw of the faults (soak_faults.h) from a stream of its own,
   /// so that the missions are those of the soak without faults on the same seed.
   bool faults = false;
+  /// Each mission is also flown aborted at a random point (a share of its duration uniform in
+  /// [0.1, 0.9], from a stream of its own) and resumed (sim/resume.h): the resumed run's
+  /// coverage against the whole flight's.
+  bool abort_resume = false;
 };
 
 /// One mission's figures.
@@ -88,6 +92,11 @@ struct MissionSample {
   bool battery = false;
   int sorties = 0, early_returns = 0, battery_deaths = 0;
   double max_sortie_s = 0.0, battery_capacity_s = 0.0;  ///< [s]
+  /// With abort_resume: when the abort came, the aborted flight's coverage, and the resumed
+  /// run's coverage, collisions and viewpoints left unvisited; abort_at_s < 0: not flown.
+  double abort_at_s = -1.0;
+  double aborted_coverage = 0.0, resumed_coverage = 0.0;
+  int resumed_collisions = 0, resumed_unreachable = 0;
 };
 
 struct MissionBenchReport {

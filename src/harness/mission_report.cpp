@@ -62,6 +62,13 @@ nlohmann::ordered_json SampleJson(const MissionSample& s, bool with_faults) {
                     {"battery_deaths", s.battery_deaths},
                     {"max_sortie_s", s.max_sortie_s}};
   }
+  if (s.abort_at_s >= 0) {
+    j["abort_resume"] = {{"abort_at_s", s.abort_at_s},
+                         {"aborted_coverage", s.aborted_coverage},
+                         {"resumed_coverage", s.resumed_coverage},
+                         {"resumed_collisions", s.resumed_collisions},
+                         {"resumed_unreachable", s.resumed_unreachable}};
+  }
   if (with_faults) {
     j["faults"] = s.fault_names;
     j["fault_options"] = FaultOptionsToJson(s.faults);
@@ -127,6 +134,31 @@ BatteryFigures SumBattery(const MissionBenchReport& r) {
   return f;
 }
 
+// The missions aborted and resumed: the resumed run's coverage minus the whole flight's, in
+// points; count 0 when none was.
+struct ResumeFigures {
+  int missions = 0, collisions = 0;
+  double mean_diff_pts = 0.0, max_abs_diff_pts = 0.0, mean_aborted_coverage = 0.0;
+};
+
+ResumeFigures SumResumes(const MissionBenchReport& r) {
+  ResumeFigures f;
+  for (const MissionSample& s : r.samples) {
+    if (s.abort_at_s < 0 || s.crashed) continue;
+    ++f.missions;
+    const double diff = 100.0 * (s.resumed_coverage - s.coverage);
+    f.mean_diff_pts += diff;
+    f.max_abs_diff_pts = std::max(f.max_abs_diff_pts, std::abs(diff));
+    f.mean_aborted_coverage += s.aborted_coverage;
+    f.collisions += s.resumed_collisions;
+  }
+  if (f.missions > 0) {
+    f.mean_diff_pts /= f.missions;
+    f.mean_aborted_coverage /= f.missions;
+  }
+  return f;
+}
+
 double RealTimeFactor(const MissionBenchReport& r) {
   double wall = 0.0;
   for (const MissionSample& s : r.samples) wall += s.wall_time_s;
@@ -176,6 +208,13 @@ void PrintMissionBenchTable(const MissionBenchReport& report, std::ostream& out)
         "{:.1f} s ({:.3f} x the battery)\n",
         b.missions, b.sorties, b.early_returns, b.battery_deaths, b.max_sortie_s,
         b.max_sortie_ratio);
+  }
+  if (const ResumeFigures f = SumResumes(report); f.missions > 0) {
+    out << fmt::format(
+        "abort and resume: {} missions, aborted coverage {:.2f} % (mean), resumed minus whole "
+        "{:+.3f} points (mean), at most {:.3f} points apart, {} collisions\n",
+        f.missions, 100 * f.mean_aborted_coverage, f.mean_diff_pts, f.max_abs_diff_pts,
+        f.collisions);
   }
   for (const MissionSample& s : report.samples) {
     for (const std::string& r : s.reasons) {
@@ -232,6 +271,7 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
   settings["window_viewpoints"] = o.window_viewpoints;
   settings["mission_wall_limit_s"] = o.mission_wall_limit_s;
   settings["faults"] = o.faults;
+  settings["abort_resume"] = o.abort_resume;
   settings["sim"] = SimOptionsToJson(o.sim);
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (ExecutionMode m : o.executions) modes.push_back(ToString(m));
@@ -262,6 +302,13 @@ nlohmann::ordered_json MissionBenchToJson(const MissionBenchReport& report,
     j["battery"] = {{"missions", b.missions},           {"sorties", b.sorties},
                     {"early_returns", b.early_returns}, {"battery_deaths", b.battery_deaths},
                     {"max_sortie_s", b.max_sortie_s},   {"max_sortie_ratio", b.max_sortie_ratio}};
+  }
+  if (const ResumeFigures f = SumResumes(report); f.missions > 0) {
+    j["abort_resume"] = {{"missions", f.missions},
+                         {"mean_aborted_coverage", f.mean_aborted_coverage},
+                         {"mean_diff_points", f.mean_diff_pts},
+                         {"max_abs_diff_points", f.max_abs_diff_pts},
+                         {"collisions", f.collisions}};
   }
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const MissionSample& s : report.samples) rows.push_back(SampleJson(s, o.faults));

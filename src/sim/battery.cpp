@@ -70,6 +70,39 @@ void RecordBatteryLog(const BatteryLog& log, nlohmann::ordered_json* metrics) {
   m["sorties"] = std::move(sorties);
 }
 
+BatteryLog BatteryLogFromMetrics(const nlohmann::ordered_json& m) {
+  BatteryLog log;
+  if (!m.contains("sorties")) return log;
+  log.on = true;
+  const auto point = [](const nlohmann::ordered_json& a) {
+    return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+  };
+  for (const nlohmann::ordered_json& s : m.at("sorties")) {
+    SortieRecord r;
+    r.id = s.at("id").get<int>();
+    r.home = point(s.at("home"));
+    r.land = point(s.at("land"));
+    r.visited = s.at("visited").get<std::vector<int>>();
+    r.skipped = s.at("skipped").get<std::vector<int>>();
+    r.deferred = s.at("deferred").get<std::vector<int>>();
+    r.takeoff_t = s.at("takeoff_t").get<double>();
+    r.flight_time_s = s.at("flight_time_s").get<double>();
+    r.energy_used_s = s.at("energy_used_s").get<double>();
+    r.returned_early = s.at("returned_early").get<bool>();
+    r.landed = s.at("landed").get<bool>();
+    log.sorties.push_back(std::move(r));
+  }
+  log.early_returns = m.value("early_returns", 0);
+  log.battery_deaths = m.value("battery_deaths", 0);
+  if (m.contains("battery")) {
+    const nlohmann::ordered_json& b = m.at("battery");
+    log.capacity_s = b.value("capacity_s", 0.0);
+    log.reserve_s = b.value("reserve_s", 0.0);
+    log.swap_s = b.value("swap_s", 0.0);
+  }
+  return log;
+}
+
 std::string FormatBatteryLog(const BatteryLog& log) {
   double longest = 0.0;
   for (const SortieRecord& s : log.sorties) longest = std::max(longest, s.flight_time_s);

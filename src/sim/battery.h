@@ -87,6 +87,10 @@ struct BatteryLog {
 /// battery_deaths, battery {capacity_s, reserve_s, swap_s, swaps, swap_time_s} and sorties.
 void RecordBatteryLog(const BatteryLog& log, nlohmann::ordered_json* metrics);
 
+/// The log of a run's metrics (RecordBatteryLog's keys; `on` when they hold `sorties`).
+/// Throws nlohmann::json's errors for a wrong type.
+BatteryLog BatteryLogFromMetrics(const nlohmann::ordered_json& metrics);
+
 /// One line for people: "3 sorties (the longest 251.2 s of 300 s), 1 early return, 0 battery
 /// deaths".
 std::string FormatBatteryLog(const BatteryLog& log);

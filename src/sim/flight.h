@@ -159,7 +159,8 @@ class Flight {
     result_.static_plans = legs_.static_plans();
     result_.static_fallbacks = legs_.static_fallbacks();
     result_.sim_time_s = t_;
-    result_.stop_reason = watch_.stop_reason();
+    const std::string abort = vehicle_.StopReason();  // the operator's, before the link's
+    result_.stop_reason = abort.empty() ? watch_.stop_reason() : abort;
     result_.link_holds = watch_.holds();
     result_.link_hold_s = watch_.held_s();
     return std::move(result_);

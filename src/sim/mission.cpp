@@ -20,6 +20,9 @@ namespace asip {
 
 namespace {
 
+// A take-off farther than this from the plan's start is elsewhere (a resumed run) [m].
+constexpr double kOffStartM = 1e-3;
+
 double BoxClearance(const Vec3& p, const Box& b) {
   const Vec3 d = (b.min - p).cwiseMax(p - b.max);
   const Vec3 outside = d.cwiseMax(0.0);
@@ -53,10 +56,6 @@ double TrueClearance(const Scene& truth, const Solids& solids, const Vec3& p) {
   return c;
 }
 
-namespace {
-
-// The options flown with: the view-angle planner scores the plan's own cells with the plan's
-// camera.
 SimOptions WithPlanCamera(const SimOptions& given, const Plan& plan) {
   SimOptions options = given;
   if (plan.settings.contains("camera") && plan.settings.at("camera").is_object()) {
@@ -68,8 +67,6 @@ SimOptions WithPlanCamera(const SimOptions& given, const Plan& plan) {
   return options;
 }
 
-// The run's settings (the plan's, the UAV radius, the mode, "sim"), its plan and the metrics
-// the simulator knows itself.
 void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   Run& run = r->run;
   run.settings = plan.settings;
@@ -101,26 +98,36 @@ void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r) {
   run.metrics["wall_time_s"] = r->wall_time_s;
   if (!r->stop_reason.empty()) run.metrics["stop_reason"] = r->stop_reason;
   if (r->battery.on) RecordBatteryLog(r->battery, &run.metrics);
+  if (!r->resumes.empty()) {
+    nlohmann::ordered_json resumes = nlohmann::ordered_json::array();
+    for (const ResumeRecord& x : r->resumes) {
+      resumes.push_back(
+          {{"t", x.t}, {"p", {x.p.x(), x.p.y(), x.p.z()}}, {"viewpoints_left", x.viewpoints_left}});
+    }
+    run.metrics["resumes"] = std::move(resumes);
+  }
 }
-
-}  // namespace
 
 namespace {
 
 // Per viewpoint i, the plan's path points after viewpoint i - 1's vertex up to its own (just the
-// viewpoint when it is not a vertex, or when the flight starts there off the plan's start).
-sim_internal::Route MakeRoute(const Plan& plan, size_t first) {
+// viewpoint when it is not a vertex, or when the flight starts there off the plan's start: a
+// later first viewpoint, or a take-off elsewhere).
+sim_internal::Route MakeRoute(const Plan& plan, size_t first, const SimOptions& options) {
   sim_internal::Route route;
   route.viewpoints = plan.viewpoints;
   for (const Viewpoint& vp : plan.viewpoints) route.next_id = std::max(route.next_id, vp.id + 1);
   route.first_replacement_id = route.next_id;
+  if (options.start) route.next_id = std::max(route.next_id, options.start->first_replacement_id);
+  const bool off_start = first > 0 || (options.start && !plan.path.empty() &&
+                                       (plan.path.front() - options.start->p).norm() > kOffStartM);
   const std::vector<int> at = ViewpointVertices(plan.path, plan.viewpoints);
   int prev_vertex = -1;
   route.legs.resize(plan.viewpoints.size());
   for (size_t i = 0; i < plan.viewpoints.size(); ++i) {
     route.plan_index.push_back(static_cast<int>(i));
     std::vector<Vec3>& leg = route.legs[i];
-    if (i == first && first > 0) {  // not from the plan's start: a leg searched on the map
+    if (i == first && off_start) {  // not from the plan's start: a leg searched on the map
       leg.push_back(plan.viewpoints[i].p);
       prev_vertex = at[i];
     } else if (at[i] >= 0) {  // along the plan's path from the previous viewpoint's vertex
@@ -185,7 +192,7 @@ SimResult Fly(const Scene& reference, const Plan& plan, const SimOptions& option
   if (options.limits.max_viewpoints >= 0) {
     n = std::min(n, first + static_cast<size_t>(options.limits.max_viewpoints));
   }
-  sim_internal::Route route = MakeRoute(plan, first);
+  sim_internal::Route route = MakeRoute(plan, first, options);
   if (std::optional<sim_internal::SortieRoute> sorties =
           sim_internal::PlanSortieRoute(plan, options, flight.position(), route, first, n)) {
     return sim_internal::FlySorties(&flight, std::move(*sorties), options);

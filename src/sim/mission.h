@@ -15,6 +15,13 @@
 
 namespace asip {
 
+/// A resumption of an interrupted run (sim/resume.h).
+struct ResumeRecord {
+  double t = 0.0;           ///< mission time of the take-off [s]
+  Vec3 p = Vec3::Zero();    ///< where it took off [m]
+  int viewpoints_left = 0;  ///< plan viewpoints it had to fly
+};
+
 struct SimResult {
   /// settings (the plan's, plus "sim"), the plan, trajectory, visits, and metrics the
   /// simulator knows itself: duration_s, collisions, min_clearance_m, unreachable_viewpoints
@@ -49,7 +56,16 @@ struct SimResult {
   BatteryLog battery;        ///< the sorties flown with the battery (off without one)
   /// Least distance from the true UAV position to the walking person [m]; infinity: none.
   double min_person_distance_m = std::numeric_limits<double>::infinity();
+  std::vector<ResumeRecord> resumes;  ///< the resumptions, in order (none: one flight)
 };
+
+/// The options flown with: the view-angle planner scores the plan's own cells with the plan's
+/// camera (and cell size) when the plan records them.
+SimOptions WithPlanCamera(const SimOptions& given, const Plan& plan);
+
+/// The run's settings (the plan's, the UAV radius, the mode, "sim"), its plan and the metrics
+/// the simulator knows itself, from r's fields.
+void RecordRun(const Plan& plan, const SimOptions& options, SimResult* r);
 
 /// Distance from p to the true world's walls (full-height prisms) and obstacle boxes, 0 below
 /// the floor or above the ceiling [m].

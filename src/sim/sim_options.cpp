@@ -36,9 +36,10 @@ void ValidateSimOptions(const SimOptions& o) {
       throw std::invalid_argument("simulate: rates, limits and tolerances must be positive");
     }
   }
-  if (o.limits.first_viewpoint < 0 || o.limits.max_wall_time_s < 0 || !(s.lidar_noise_std_m >= 0)) {
+  if (o.limits.first_viewpoint < 0 || o.limits.max_wall_time_s < 0 || !(s.lidar_noise_std_m >= 0) ||
+      !(o.limits.abort_at_s >= 0)) {
     throw std::invalid_argument(
-        "simulate: first viewpoint, wall-time limit and noise must not be negative");
+        "simulate: first viewpoint, wall-time limit, abort time and noise must not be negative");
   }
   if (!(s.depth_hz >= 0) || (s.depth_hz > 0 && (s.depth_width <= 0 || s.depth_height <= 0))) {
     throw std::invalid_argument(
@@ -102,6 +103,8 @@ nlohmann::ordered_json SimOptionsToJson(const SimOptions& o) {
   j["first_viewpoint"] = l.first_viewpoint;
   j["max_viewpoints"] = l.max_viewpoints;
   j["max_wall_time_s"] = l.max_wall_time_s;
+  // Only when set, as the faults and the battery below.
+  if (l.abort_at_s > 0) j["abort_at_s"] = l.abort_at_s;
   j["lidar_noise_std_m"] = s.lidar_noise_std_m;
   j["noise_seed"] = s.noise_seed;
   j["adapt"] = o.view.adaptation != ViewAdaptation::kNominal;

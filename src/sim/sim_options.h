@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "local/mpc.h"
@@ -89,6 +90,16 @@ struct SimLimitOptions {
   double max_wall_time_s = 0.0;    ///< computation time limit of the mission; 0: none [s]
   int first_viewpoint = 0;         ///< start at this viewpoint (its leg is searched on the map)
   int max_viewpoints = -1;         ///< fly only this many viewpoints from there; < 0: all
+  double abort_at_s = 0.0;  ///< the operator aborts the mission at this mission time; 0: never [s]
+};
+
+/// Where and when the vehicle takes off, at rest: a resumed run's flight (sim/resume.h) goes
+/// on from where the interrupted one stopped, on its clock.
+struct SimStart {
+  double t = 0.0;                ///< mission time of the take-off [s]
+  Vec3 p = Vec3::Zero();         ///< take-off position [m]
+  double yaw = 0.0;              ///< yaw at take-off [rad]
+  int first_replacement_id = 0;  ///< replacement viewpoints get ids from here on at least
 };
 
 class LiveMaps;
@@ -129,6 +140,9 @@ struct SimOptions {
   VoxelMapOptions map;           ///< the live occupancy map
   FaultOptions faults;           ///< the odometry estimate's errors and the faults (all off)
   BatteryOptions battery;        ///< the battery and the sorties (off without plan sorties)
+  /// Empty: at rest at the scene's start at time 0. Not recorded in settings.sim (a resumed
+  /// run records it in metrics.resumes).
+  std::optional<SimStart> start;
   /// Progress: called with (0, viewpoints to fly) before the first leg, then with (viewpoints
   /// reached or skipped, viewpoints to fly) after each; empty: not called. Not recorded.
   std::function<void(size_t, size_t)> progress;

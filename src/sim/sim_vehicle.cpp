@@ -1,6 +1,8 @@
 // The true world's vehicle (see sim_vehicle.h).
 #include "sim/sim_vehicle.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -48,11 +50,24 @@ SimVehicle::SimVehicle(const Scene& truth, const SimOptions& o)
       disturbance_(o.faults, 1.0 / o.control.physics_hz),
       person_(o.faults) {
   s_.p = StartOf(truth);
+  if (o.start) {
+    t0_ = o.start->t;
+    s_.t = t0_;
+    s_.p = o.start->p;
+    s_.yaw = o.start->yaw;
+  }
   estimate_ = s_;
   if (!estimator_.exact()) true_log_.push_back(s_);
 }
 
 void SimVehicle::Start(ScanSink* sink) { sensors_.Start(s_.p, s_.yaw, sink); }
+
+std::string SimVehicle::StopReason() const {
+  const double abort_at = o_.limits.abort_at_s;
+  if (!(abort_at > 0) || s_.t < abort_at) return "";
+  return fmt::format("mission aborted by the operator at {:.1f} s at ({:.2f}, {:.2f}, {:.2f})",
+                     s_.t, s_.p.x(), s_.p.y(), s_.p.z());
+}
 
 void SimVehicle::Step(const Vec3& a, double yaw_goal, bool /*control*/, ScanSink* sink) {
   const Vec3 acc = disturbance_.Apply(a, s_.t);
@@ -62,7 +77,7 @@ void SimVehicle::Step(const Vec3& a, double yaw_goal, bool /*control*/, ScanSink
   const double max_step = o_.uav.yaw_rate_max_rad_s * dt_;
   s_.yaw = WrapAngle(s_.yaw + std::clamp(dyaw, -max_step, max_step));
   ++step_;
-  s_.t = static_cast<double>(step_) * dt_;
+  s_.t = t0_ + static_cast<double>(step_) * dt_;
   person_.Step(dt_, s_.p);
   const double to_person = person_.Clearance(s_.p);
   min_person_ = std::min(min_person_, to_person);
@@ -86,7 +101,7 @@ void SimVehicle::TrueTrajectory(std::vector<TrajectorySample>* trajectory) const
   if (true_log_.empty()) return;
   for (TrajectorySample& q : *trajectory) {
     const auto k = static_cast<size_t>(std::clamp<int64_t>(
-        std::llround(q.t / dt_), 0, static_cast<int64_t>(true_log_.size()) - 1));
+        std::llround((q.t - t0_) / dt_), 0, static_cast<int64_t>(true_log_.size()) - 1));
     const VehicleState& s = true_log_[k];
     q.p = s.p;
     q.v = s.v;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "sim/faults.h"
@@ -25,7 +26,7 @@ namespace asip {
 /// Holds a reference to `truth` and to `o`, which must outlive it.
 class SimVehicle : public Vehicle {
  public:
-  /// At rest at the scene's start, yaw 0.
+  /// At rest at the scene's start, yaw 0, time 0 (or at o.start).
   SimVehicle(const Scene& truth, const SimOptions& o);
 
   /// The odometry estimate (the true state without estimate errors).
@@ -33,6 +34,9 @@ class SimVehicle : public Vehicle {
   void Start(ScanSink* sink) override;
   void Step(const Vec3& a, double yaw_goal, bool control, ScanSink* sink) override;
   bool NeedsLinkWatch() const override { return true; }
+  /// From mission time limits.abort_at_s on: "mission aborted by the operator at T s at
+  /// (X, Y, Z)", the true state's time and position (the mission takes no step after it).
+  std::string StopReason() const override;
 
   /// The true state now.
   const VehicleState& true_state() const { return s_; }
@@ -55,6 +59,7 @@ class SimVehicle : public Vehicle {
   Solids solids_;
   SimSensors sensors_;
   double dt_;
+  double t0_ = 0.0;  // mission time of the take-off [s]
   int64_t step_ = 0;
   VehicleState s_;
   VehicleState estimate_;

@@ -220,7 +220,13 @@ std::optional<SortieRoute> PlanSortieRoute(const Plan& plan, const SimOptions& o
     AppendSortie(plan, s, index, &route);
     sr.sorties.push_back({begin, route.viewpoints.size(), s.home, s.land});
   }
-  sr.sorties.front().home = start;  // the vehicle takes off where it stands
+  // The vehicle takes off where it stands; from elsewhere than the first sortie's home (a
+  // resumed run) the leg to its first viewpoint is searched on the live map.
+  RouteSortie& front = sr.sorties.front();
+  if ((front.home - start).norm() >= kVertexMatch && front.begin < front.end) {
+    route.legs[front.begin] = {route.viewpoints[front.begin].p};
+  }
+  front.home = start;
   return sr;
 }
 

@@ -282,6 +282,31 @@ TEST(SimOptionsJson, BatteryErrorsNameTheFileAndPath) {
   EXPECT_EQ(ErrorOf(R"({"battery": 300})"), "cfg.json: battery: expected an object, got a number");
 }
 
+TEST(SimOptionsJson, TheAbortIsRecordedOnlyWhenSetAndDroppedForAResume) {
+  EXPECT_FALSE(SimOptionsToJson(SimOptions{}).contains("abort_at_s"));
+  SimOptions o;
+  o.limits.abort_at_s = 42.5;
+  const Json j = SimOptionsToJson(o);
+  EXPECT_EQ(j.at("abort_at_s"), 42.5);
+  EXPECT_EQ(RoundTrip(o), j);
+  EXPECT_EQ(ErrorOf(R"({"abort_at_s": -1})"), "cfg.json: abort_at_s: -1 is outside [0, 10000000]");
+  // A resumed run flies with the interrupted one's options, without its abort.
+  o.uav.v_max_m_s = 0.7;
+  asip::Run run;
+  run.settings["sim"] = j;
+  run.settings["sim"]["v_max"] = 0.7;
+  const SimOptions resumed = ResumeOptionsOf(run, "cut.json");
+  EXPECT_EQ(resumed.limits.abort_at_s, 0.0);
+  EXPECT_EQ(resumed.uav.v_max_m_s, 0.7);
+  EXPECT_EQ(SimOptionsToJson(ResumeOptionsOf(asip::Run{}, "cut.json")),
+            SimOptionsToJson(SimOptions{}));
+  run.settings["sim"]["v_mx"] = 1;
+  EXPECT_EQ(test::OneLineErrorText<InputError>([&] { ResumeOptionsOf(run, "cut.json"); }),
+            "cut.json: settings.sim: v_mx: unknown key (did you mean 'v_max'?)");
+  // A config file over the resumed run's options keeps what it does not set.
+  EXPECT_EQ(LoadSimOptions("", resumed).uav.v_max_m_s, 0.7);
+}
+
 TEST(SimOptionsJson, ValidateSimOptionsBecomesAnInputError) {
   SimOptions base;
   base.uav.v_max_m_s = -1;  // beyond what a file can set

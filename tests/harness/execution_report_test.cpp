@@ -1,11 +1,14 @@
 // The side-by-side comparison of execution modes: the mission list pairs every scene with each
-// mode, and the table's ratios and coverage drop are those of hand-made samples.
+// mode, and the table's ratios and coverage drop are those of hand-made samples; so are the
+// mission table's abort-and-resume figures.
 #include "harness/execution_report.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
+
+#include "harness/mission_report.h"
 
 namespace asip {
 namespace {
@@ -63,6 +66,30 @@ TEST(ExecutionComparison, RatiosAndCoverageDropByHand) {
   EXPECT_NE(text.find("clusters        2     125.00     0.50    0.50     2.50"), std::string::npos)
       << text;
   EXPECT_NE(text.find(" 0.400 "), std::string::npos) << text;  // the least clearance, to the mm
+}
+
+TEST(MissionBenchTable, AbortAndResumeFiguresByHand) {
+  MissionBenchReport r;
+  r.samples = {Sample(1, ExecutionMode::kClusters, 100, 0.99),
+               Sample(2, ExecutionMode::kClusters, 100, 0.98),
+               Sample(3, ExecutionMode::kClusters, 100, 0.97)};
+  r.samples[0].abort_at_s = 30, r.samples[0].aborted_coverage = 0.4;
+  r.samples[0].resumed_coverage = 0.992;  // +0.2 points
+  r.samples[1].abort_at_s = 60, r.samples[1].aborted_coverage = 0.6;
+  r.samples[1].resumed_coverage = 0.976;  // -0.4 points
+  // Sample 3 was not aborted: it does not count.
+  std::ostringstream out;
+  PrintMissionBenchTable(r, out);
+  EXPECT_NE(out.str().find("abort and resume: 2 missions, aborted coverage 50.00 % (mean), "
+                           "resumed minus whole -0.100 points (mean), at most 0.400 points "
+                           "apart, 0 collisions\n"),
+            std::string::npos)
+      << out.str();
+  const nlohmann::ordered_json j = MissionBenchToJson(r, MissionBenchOptions{});
+  EXPECT_EQ(j["abort_resume"]["missions"], 2);
+  EXPECT_NEAR(j["abort_resume"]["max_abs_diff_points"].get<double>(), 0.4, 1e-9);
+  EXPECT_EQ(j["per_mission"][1]["abort_resume"]["abort_at_s"], 60.0);
+  EXPECT_FALSE(j["per_mission"][2].contains("abort_resume"));
 }
 
 }  // namespace

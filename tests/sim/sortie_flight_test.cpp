@@ -8,30 +8,17 @@
 
 #include "global/sorties.h"
 #include "sim/mission.h"
+#include "sim/resume.h"
 #include "testing/errors.h"
 #include "testing/scenes.h"
 
 namespace asip {
 namespace {
 
+using test::RoundPlan;
 using test::Vp;
 
-// A 12 m x 6 m room, 3 m high, taking off at (1, 3, 1).
-Scene Room() { return test::WithStart(test::RectRoom(12, 6), Vec3(1.0, 3.0, 1.0)); }
-
-// Eight viewpoints round the room, facing its walls, flown from the start along straight legs.
-Plan RoundPlan(const Vec3& start) {
-  Plan plan;
-  plan.method = "test";
-  const double down = -M_PI / 2, up = M_PI / 2;
-  plan.viewpoints = {Vp(0, Vec3(3, 1.5, 1), down), Vp(1, Vec3(5, 1.5, 1), down),
-                     Vp(2, Vec3(7, 1.5, 1), down), Vp(3, Vec3(9, 1.5, 1), down),
-                     Vp(4, Vec3(10.5, 3, 1), 0.0), Vp(5, Vec3(9, 4.5, 1), up),
-                     Vp(6, Vec3(6, 4.5, 1), up),   Vp(7, Vec3(3, 4.5, 1), up)};
-  plan.path.push_back(start);
-  for (const Viewpoint& v : plan.viewpoints) plan.path.push_back(v.p);
-  return plan;
-}
+Scene Room() { return test::RoundRoom(); }
 
 // RoundPlan split into sorties of at most T = max_flight_s (reserve 0.2) from the start.
 Plan SortiePlan(const Vec3& start, double max_flight_s) {
@@ -166,6 +153,31 @@ TEST(SortieFlight, AFlightWithoutABatteryRecordsNone) {
   EXPECT_FALSE(r.run.metrics.contains("sorties_flown"));
   EXPECT_FALSE(r.run.metrics.contains("sorties"));
   EXPECT_FALSE(r.run.settings["sim"].contains("battery"));
+}
+
+TEST(SortieFlight, AMissionAbortedInASortieResumesOnAFullBattery) {
+  const Scene s = Room();
+  const double T = 35.0;
+  const Plan plan = SortiePlan(s.start, T);
+  const SimResult whole = RunMission(s, plan);
+  ASSERT_EQ(whole.battery.sorties.size(), 2u);
+  SimOptions o;
+  o.limits.abort_at_s = whole.battery.sorties[1].takeoff_t + 3.0;  // into the second sortie
+  const SimResult cut = RunMission(s, plan, o);
+  ASSERT_EQ(cut.battery.sorties.size(), 2u);
+  ASSERT_FALSE(cut.battery.sorties[1].landed);
+
+  const SimResult r = ResumeMission(s, cut.run, "cut.json", SimOptions{});
+  EXPECT_TRUE(r.unreachable.empty()) << r.unreachable.front().reason;
+  EXPECT_EQ(VisitedIds(r), VisitedIds(whole));  // the sorties' order
+  // The interrupted run's two sorties, then the resumed one from where it stopped.
+  ASSERT_EQ(r.battery.sorties.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(r.battery.sorties[k].id, k);
+  EXPECT_EQ(r.battery.sorties[2].home, cut.run.trajectory.back().p);
+  EXPECT_TRUE(r.battery.sorties[2].landed);
+  EXPECT_LE(r.battery.sorties[2].energy_used_s, T);
+  EXPECT_EQ(r.battery.battery_deaths, 0);
+  EXPECT_EQ(r.run.metrics["sorties_flown"], 3);
 }
 
 TEST(SortieFlight, RefusesWhatItCannotFly) {

@@ -2,6 +2,7 @@
 // generator's benchmark scenes, and viewpoints for hand-made plans.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -70,6 +71,24 @@ inline Scene BlockRoom() {
   Scene s = RectRoom(6, 4, 2.0);
   s.walls.push_back(BlockWall(Vec2(3, 1.5), Vec2(4, 2.5)));
   return s;
+}
+
+/// A 12 m x 6 m room, 3 m high, taking off at (1, 3, 1): the missions' room.
+inline Scene RoundRoom() { return WithStart(RectRoom(12, 6), Vec3(1.0, 3.0, 1.0)); }
+
+/// Eight viewpoints round RoundRoom, 1 m high, facing its walls, flown from `start` along
+/// straight legs: ids 0..7.
+inline Plan RoundPlan(const Vec3& start) {
+  Plan plan;
+  plan.method = "test";
+  const double down = -M_PI / 2, up = M_PI / 2;
+  plan.viewpoints = {Vp(0, Vec3(3, 1.5, 1), down), Vp(1, Vec3(5, 1.5, 1), down),
+                     Vp(2, Vec3(7, 1.5, 1), down), Vp(3, Vec3(9, 1.5, 1), down),
+                     Vp(4, Vec3(10.5, 3, 1), 0.0), Vp(5, Vec3(9, 4.5, 1), up),
+                     Vp(6, Vec3(6, 4.5, 1), up),   Vp(7, Vec3(3, 4.5, 1), up)};
+  plan.path.push_back(start);
+  for (const Viewpoint& v : plan.viewpoints) plan.path.push_back(v.p);
+  return plan;
 }
 
 }  // namespace asip::test
