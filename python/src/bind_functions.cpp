@@ -10,6 +10,7 @@
 
 #include "bindings.h"
 #include "config/plan_options_json.h"
+#include "config/sim_options_json.h"
 #include "eval/metrics_report.h"
 #include "eval/run_metrics.h"
 #include "formats/plan_json.h"
@@ -17,6 +18,7 @@
 #include "global/planner.h"
 #include "options.h"
 #include "sim/mission.h"
+#include "sim/resume.h"
 #include "world/generator.h"
 
 namespace py = pybind11;
@@ -68,7 +70,16 @@ py::object Evaluate(const Scene& scene, py::handle plan_or_run, py::handle camer
   return std::visit([](auto& x) { return py::cast(std::move(x)); }, m);
 }
 
-Run Simulate(const Scene& scene, const Plan* plan, py::handle sim_config) {
+Run Simulate(const Scene& scene, const Plan* plan, py::handle sim_config, const Run* resume) {
+  if (resume) {  // as `asip simulate --resume`: the run's plan and options, then sim_config's
+    if (plan) throw py::value_error("plan and resume: a resumed run flies the plan inside it");
+    const SimOptions options =
+        SimOptionsArg(sim_config, "sim_config", ResumeOptionsOf(*resume, "resume"));
+    py::gil_scoped_release release;
+    SimResult r = ResumeMission(scene, *resume, "resume", options);
+    FillRunMetrics(scene, &r);
+    return std::move(r.run);
+  }
   const SimOptions options = SimOptionsArg(sim_config, "sim_config");
   py::gil_scoped_release release;
   // As `asip simulate` without --plan: the scene planned with asip's defaults.
@@ -99,17 +110,20 @@ void BindFunctions(py::module_& m) {
         "camera: None, a dict of camera keys or the path of such a file; config: the "
         "settings used where the file records none; gsd_mm: the GSD limit [mm/px], 0 off.");
   m.def("simulate", &Simulate, py::arg("scene"), py::arg("plan") = py::none(),
-        py::arg("sim_config") = py::none(),
+        py::arg("sim_config") = py::none(), py::kw_only(), py::arg("resume") = py::none(),
         "Flies the plan in the scene's true world (as `asip simulate`); a Run with every "
         "metric of asip-run/1. plan None: the scene planned with asip's defaults. "
-        "sim_config: None, a dict with the keys of a --sim-config file, or its path.");
-  m.def(
-      "load",
-      [](const std::filesystem::path& p) -> py::object {
-        PlanOrRun pr = LoadPlanOrRun(p.string());
-        return std::visit([](auto& x) { return py::cast(std::move(x)); }, pr);
-      },
-      py::arg("path"), "Reads a plan (asip-plan/1) or run (asip-run/1) file.");
+        "sim_config: None, a dict with the keys of a --sim-config file, or its path. "
+        "resume: an interrupted Run to continue (as --resume; then no plan): its plan's "
+        "viewpoints left, from where it stopped, with its options under sim_config's; the "
+        "whole mission is returned."),
+      m.def(
+          "load",
+          [](const std::filesystem::path& p) -> py::object {
+            PlanOrRun pr = LoadPlanOrRun(p.string());
+            return std::visit([](auto& x) { return py::cast(std::move(x)); }, pr);
+          },
+          py::arg("path"), "Reads a plan (asip-plan/1) or run (asip-run/1) file.");
   m.def(
       "load_plan", [](const std::filesystem::path& p) { return LoadPlan(p.string()); },
       py::arg("path"), "Reads a plan file (asip-plan/1).");

@@ -171,6 +171,28 @@ void BindPlan(py::module_& m) {
             return out;
           },
           "Viewpoint ids of each cluster in visiting order (lists, copied).")
+      .def_property_readonly(
+          "sorties",
+          [](const Plan& p) {
+            py::list out;
+            const auto point = [](const Vec3& q) { return py::make_tuple(q.x(), q.y(), q.z()); };
+            for (const Sortie& s : p.sorties) {
+              py::list path;
+              for (const Vec3& q : s.path) path.append(point(q));
+              py::dict d;
+              d["id"] = s.id;
+              d["home"] = point(s.home);
+              d["land"] = point(s.land);
+              d["viewpoints"] = py::cast(s.viewpoints);
+              d["path"] = path;
+              d["flight_time_s"] = s.flight_time_s;
+              out.append(d);
+            }
+            return out;
+          },
+          "The sorties in flying order (asip plan --max-flight-s), each a dict: id, home and "
+          "land (x, y, z) [m], viewpoints (ids), path (points [m]), flight_time_s [s]; empty: "
+          "one flight (copied).")
       .def("omit_timings", py::overload_cast<Plan*>(&OmitTimings),
            "Sets the wall-clock figures to 0 (as `asip plan --no-timing`), so the same inputs "
            "write the same bytes.")

@@ -48,11 +48,11 @@ GlobalPlanOptions PlanOptionsArg(py::handle config, const std::string& name) {
       });
 }
 
-SimOptions SimOptionsArg(py::handle sim_config, const std::string& name) {
+SimOptions SimOptionsArg(py::handle sim_config, const std::string& name, const SimOptions& base) {
   return Read<SimOptions>(
-      sim_config, name, {}, [](const std::string& p) { return LoadSimOptions(p); },
-      [](const nlohmann::ordered_json& j, const std::string& n) {
-        return SimOptionsFromJson(j, n);
+      sim_config, name, base, [&base](const std::string& p) { return LoadSimOptions(p, base); },
+      [&base](const nlohmann::ordered_json& j, const std::string& n) {
+        return SimOptionsFromJson(j, n, base);
       });
 }
 

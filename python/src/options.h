@@ -21,8 +21,9 @@ std::optional<std::string> PathOf(pybind11::handle value);
 
 /// `asip plan --config`: PlanOptionsFromJson / LoadPlanOptions.
 GlobalPlanOptions PlanOptionsArg(pybind11::handle config, const std::string& name);
-/// `asip simulate --sim-config`: SimOptionsFromJson / LoadSimOptions.
-SimOptions SimOptionsArg(pybind11::handle sim_config, const std::string& name);
+/// `asip simulate --sim-config`: SimOptionsFromJson / LoadSimOptions over `base`.
+SimOptions SimOptionsArg(pybind11::handle sim_config, const std::string& name,
+                         const SimOptions& base = {});
 /// `asip evaluate --config`: EvalConfigFromJson / LoadEvalConfig.
 EvalOptions EvalConfigArg(pybind11::handle config, const std::string& name);
 /// `asip evaluate --camera`: CameraFromConfig / LoadCameraFile; nullopt for None.
