@@ -62,6 +62,13 @@ GlobalPlanOptions GsdPlanning(const GlobalPlanOptions& options, double wall_heig
   v.overlap = g.overlap;
   v.vertical_overlap = g.overlap;
   v.gsd_reach_m = g.reach_m;
+  // The pattern's area thresholds (redundancy pruning, gap filling) are sized for its footprint
+  // at the nominal standoff; at s_G the footprint's area is (s_G / s)^2 of that, and so are
+  // they: else a viewpoint that alone sees a tenth of its small footprint is pruned.
+  const double area_scale =
+      std::min(1.0, std::pow(g.standoff_m / options.asip.viewpoints.standoff_m, 2));
+  o.asip.prune_max_unique_m2 *= area_scale;
+  o.asip.gap_min_gain_m2 *= area_scale;
   // The baselines: candidates at the standoff and at half the reach (where the disc of cells
   // at the target is widest), at the level rows' heights, spaced as the pattern's columns; the
   // edge heights also pitched toward the bands beyond the level rows.
