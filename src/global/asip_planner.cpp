@@ -127,20 +127,24 @@ Reachability ReachFromStart(const PlanningContext& ctx, const std::vector<Candid
 }
 
 // TSP costs among start (node 0) and reachable viewpoints (node k + 1): travel plus the
-// weighted turn between viewpoints, row-major n x n.
-std::vector<double> TourCosts(const Reachability& r, const std::vector<Candidate>& vps,
+// weighted turn between viewpoints, row-major n x n. When every viewpoint is reachable the
+// travel matrix becomes the costs in place (r->dist is taken).
+std::vector<double> TourCosts(Reachability* r, const std::vector<Candidate>& vps,
                               double yaw_weight_m_per_rad) {
-  const int n = static_cast<int>(r.reachable.size()) + 1;
-  const int full = r.points;
-  auto node_pt = [&](int k) { return k == 0 ? 0 : r.reachable[k - 1] + 1; };
-  auto yaw_of = [&](int k) { return k == 0 ? 0.0 : vps[r.reachable[k - 1]].vp.yaw; };
-  std::vector<double> cost(static_cast<size_t>(n) * n, 0.0);
+  const int n = static_cast<int>(r->reachable.size()) + 1;
+  const int full = r->points;
+  auto node_pt = [&](int k) { return k == 0 ? 0 : r->reachable[k - 1] + 1; };
+  std::vector<double> yaw(n, 0.0);
+  for (int k = 1; k < n; ++k) yaw[k] = vps[r->reachable[k - 1]].vp.yaw;
+  const bool all = n == full;
+  std::vector<double> cost = all ? std::move(r->dist) : std::vector<double>(size_t(n) * n, 0.0);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
-      double c = r.dist[static_cast<size_t>(node_pt(i)) * full + node_pt(j)];
-      if (i > 0 && j > 0) c += yaw_weight_m_per_rad * std::abs(WrapAngle(yaw_of(j) - yaw_of(i)));
-      cost[static_cast<size_t>(i) * n + j] = std::isfinite(c) ? c : kNoRouteCost_m;
+      const size_t at = static_cast<size_t>(i) * n + j;
+      double c = all ? cost[at] : r->dist[static_cast<size_t>(node_pt(i)) * full + node_pt(j)];
+      if (i > 0 && j > 0) c += yaw_weight_m_per_rad * std::abs(WrapAngle(yaw[j] - yaw[i]));
+      cost[at] = std::isfinite(c) ? c : kNoRouteCost_m;
     }
   }
   return cost;
@@ -294,12 +298,14 @@ Plan PlanAsip(const PlanningContext& ctx, const AsipOptions& o, double t0_s) {
   lap("gaps_and_pruning");
   PlanDraft draft;
   draft.unreachable = std::move(cut_off);
-  const Reachability reach = ReachFromStart(ctx, vps, &draft.unreachable);
+  Reachability reach = ReachFromStart(ctx, vps, &draft.unreachable);
   const int n = static_cast<int>(reach.reachable.size()) + 1;
-  const std::vector<double> cost = TourCosts(reach, vps, o.yaw_weight_m_per_rad);
+  const TspInstance costs =
+      TspInstance::FromMatrix(n, TourCosts(&reach, vps, o.yaw_weight_m_per_rad));
+  const std::vector<double>& cost = costs.matrix();
   lap("travel_costs");
   const TspOptions topt = GlobalTspOptions(o, n);
-  const TspResult tour = SolveTsp(TspInstance::FromMatrix(n, cost), topt);
+  const TspResult tour = SolveTsp(costs, topt);
   const std::vector<int> order(tour.tour.begin() + 1, tour.tour.end());  // nodes 1..n-1
   lap("tsp");
   const std::vector<Cluster> clusters =

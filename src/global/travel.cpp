@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <thread>
 
 #include "geometry/polygon.h"
 #include "world/solids.h"
@@ -14,6 +15,12 @@ namespace asip {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A pair of the horizontal matrix left for the grid's distance (no corner route) [marker].
+constexpr double kNeedsGrid = -1.0;
+// The horizontal matrix's rows are shared among at most this many threads by default, each with
+// at least this many rows (fewer rows: fewer threads, a small matrix on one).
+constexpr int64_t kMaxMatrixWorkers = 8;
+constexpr int kRowsPerWorker = 64;
 
 FreeGridOptions GridOptions(const TravelOptions& o, double uav_radius_m) {
   FreeGridOptions g;
@@ -345,61 +352,77 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
 std::vector<double> TravelGraph::HorizontalMatrix(const std::vector<Vec2>& pts,
                                                   const std::vector<char>& need) const {
   const int n = static_cast<int>(pts.size());
-  const int m = num_nodes();
-  std::vector<double> out(static_cast<size_t>(n) * n, kInf);
-  std::vector<std::vector<int>> vis(n);
-  std::vector<char> free(n);
+  MatrixRows rows{pts, need, std::vector<std::vector<int>>(n), std::vector<char>(n)};
   for (int i = 0; i < n; ++i) {
-    free[i] = grid_.IsFree(pts[i]);
-    if (free[i]) vis[i] = VisibleNodes(pts[i]);
+    rows.free[i] = grid_.IsFree(pts[i]);
+    if (rows.free[i]) rows.vis[i] = VisibleNodes(pts[i]);
   }
-  std::vector<double> di(m, kInf);
-  std::vector<int> touched;
-  // Grid distance fields of the points that need them (no corner route), computed once each:
-  // from the end that sees no corner when there is one, since all its pairs need it.
-  std::map<int, std::vector<double>> fields;
-  auto fallback = [&](int i, int j) {
-    const int src = vis[j].empty() ? j : i, dst = src == i ? j : i;
-    auto it = fields.find(src);
-    if (it == fields.end()) {
-      if (static_cast<int>(fields.size()) >= options_.max_grid_fields) {
-        return 1.5 * (pts[i] - pts[j]).norm();
-      }
-      it = fields.emplace(src, GridField(pts[src])).first;
+  std::vector<double> out(static_cast<size_t>(n) * n, kInf);
+  // The rows are independent: worker t takes rows t, t + T, ... with buffers of its own.
+  const int64_t threads = std::max<int64_t>(
+      1, options_.threads > 0
+             ? options_.threads
+             : std::min<int64_t>(std::thread::hardware_concurrency(), kMaxMatrixWorkers));
+  const int workers =
+      static_cast<int>(std::clamp<int64_t>(std::max(1, n / kRowsPerWorker), 1, threads));
+  const auto work = [&](int first) {
+    std::vector<double> di(num_nodes(), kInf);
+    std::vector<int> touched;
+    for (int i = first; i < n; i += workers) {
+      RowDistances(rows, i, &di, &touched, &out[static_cast<size_t>(i) * n]);
     }
-    return FieldDistance(it->second, pts[dst]);
   };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  // Pairs without a corner route take the grid's distance, in row order as one pass would (the
+  // fields are capped at max_grid_fields: the order decides which pairs get one).
+  std::map<int, std::vector<double>> fields;
   for (int i = 0; i < n; ++i) {
-    const Vec2 a = pts[i];
-    bool have_di = false;
     for (int j = 0; j < n; ++j) {
-      if (!need[static_cast<size_t>(i) * n + j]) continue;
-      double h = kInf;
-      const Vec2 b = pts[j];
-      const double straight = (b - a).norm();
-      if (free[i] && free[j]) {
-        if (straight > pair_radius_) {
-          h = straight;  // large scenes: far pairs get the lower bound
-        } else if (grid_.LineOfSight(a, b)) {
-          h = straight;
-        } else {
-          if (!have_di) {  // distances from a to every corner, once per row
-            for (int k : touched) di[k] = kInf;
-            touched.clear();
-            NodeDistancesFrom(a, &di, nullptr, &touched);
-            have_di = true;
-          }
-          for (int t : vis[j]) h = std::min(h, di[t] + (nodes_[t] - b).norm());
-          if (h == kInf && grid_.ComponentOf(a) >= 0 &&
-              grid_.ComponentOf(a) == grid_.ComponentOf(b)) {
-            h = fallback(i, j);
-          }
-        }
+      double& h = out[static_cast<size_t>(i) * n + j];
+      if (h != kNeedsGrid) continue;
+      const int src = rows.vis[j].empty() ? j : i, dst = src == i ? j : i;
+      auto it = fields.find(src);
+      if (it == fields.end() && static_cast<int>(fields.size()) >= options_.max_grid_fields) {
+        h = 1.5 * (pts[i] - pts[j]).norm();
+        continue;
       }
-      out[static_cast<size_t>(i) * n + j] = h;
+      if (it == fields.end()) it = fields.emplace(src, GridField(pts[src])).first;
+      h = FieldDistance(it->second, pts[dst]);
     }
   }
   return out;
+}
+
+void TravelGraph::RowDistances(const MatrixRows& rows, int i, std::vector<double>* di,
+                               std::vector<int>* touched, double* row) const {
+  const std::vector<Vec2>& pts = rows.pts;
+  const int n = static_cast<int>(pts.size());
+  const Vec2 a = pts[i];
+  bool have_di = false;
+  for (int j = 0; j < n; ++j) {
+    if (!rows.need[static_cast<size_t>(i) * n + j] || !rows.free[i] || !rows.free[j]) continue;
+    const Vec2 b = pts[j];
+    const double straight = (b - a).norm();
+    if (straight > pair_radius_ || grid_.LineOfSight(a, b)) {
+      row[j] = straight;  // beyond pair_radius_ (large scenes): the lower bound
+      continue;
+    }
+    if (!have_di) {  // distances from a to every corner, once per row
+      for (int k : *touched) (*di)[k] = kInf;
+      touched->clear();
+      NodeDistancesFrom(a, di, nullptr, touched);
+      have_di = true;
+    }
+    double h = kInf;
+    for (int t : rows.vis[j]) h = std::min(h, (*di)[t] + (nodes_[t] - b).norm());
+    if (h == kInf && grid_.ComponentOf(a) >= 0 && grid_.ComponentOf(a) == grid_.ComponentOf(b)) {
+      h = kNeedsGrid;
+    }
+    row[j] = h;
+  }
 }
 
 }  // namespace asip

@@ -31,6 +31,9 @@ struct TravelOptions {
   /// 4,500 within 40 m route radii), bounded in memory and time beyond (2,000 short walls
   /// make 21,000 corners). Pairs left without a corner route fall back to the grid.
   int64_t max_routes = 5'000'000;
+  /// Threads computing DistanceMatrix's rows (each at least 64 rows); 0: the machine's
+  /// hardware threads, at most 8. The result does not depend on it (not recorded).
+  int threads = 0;
 };
 
 /// Travel lengths and paths between points of the free space of one scene's reference map.
@@ -71,9 +74,23 @@ class TravelGraph {
     int pred;     ///< previous corner on the route (the source for a direct link)
   };
   /// Horizontal travel lengths among pts for the ordered pairs (i, j) with need[i * n + j],
-  /// from i's side; the others +inf (row-major n * n).
+  /// from i's side; the others +inf (row-major n * n). The rows are computed on several
+  /// threads; the result does not depend on their number.
   std::vector<double> HorizontalMatrix(const std::vector<Vec2>& pts,
                                        const std::vector<char>& need) const;
+  /// What every row of HorizontalMatrix reads: the points, the pairs needed, whether each
+  /// point is free, and the corners each sees.
+  struct MatrixRows {
+    const std::vector<Vec2>& pts;
+    const std::vector<char>& need;
+    std::vector<std::vector<int>> vis;
+    std::vector<char> free;
+  };
+  /// Row i of HorizontalMatrix into row[0, n): straight, through the corners, or marked for
+  /// the grid's distance; di and touched are the row's corner distances (all +inf on entry
+  /// but for the entries listed in *touched).
+  void RowDistances(const MatrixRows& rows, int i, std::vector<double>* di,
+                    std::vector<int>* touched, double* row) const;
   /// Corners linked to point a (visible, within the link radius).
   std::vector<int> VisibleNodes(const Vec2& a) const;
   /// Distances from a to the corners reachable through its visible ones; first_hop (when

@@ -176,6 +176,22 @@ TspResult Solve(const TspInstance& instance, const TspOptions& opts,
   return result;
 }
 
+// Whether the n x n row-major matrix equals its transpose; tile by tile (the transposed reads
+// stay in cache), up to the first difference.
+bool IsSymmetric(int n, const std::vector<double>& m) {
+  constexpr int kTile = 64;
+  for (int bi = 0; bi < n; bi += kTile) {
+    for (int bj = bi; bj < n; bj += kTile) {
+      for (int i = bi; i < std::min(n, bi + kTile); ++i) {
+        for (int j = std::max(bj, i + 1); j < std::min(n, bj + kTile); ++j) {
+          if (m[static_cast<size_t>(i) * n + j] != m[static_cast<size_t>(j) * n + i]) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 TspInstance TspInstance::FromMatrix(int n, std::vector<double> costs) {
@@ -190,14 +206,13 @@ TspInstance TspInstance::FromMatrix(int n, std::vector<double> costs) {
   inst.n_ = n;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const double c = costs[static_cast<size_t>(i) * n + j];
-      if (i != j && !std::isfinite(c)) {
+      if (i != j && !std::isfinite(costs[static_cast<size_t>(i) * n + j])) {
         throw std::invalid_argument("TspInstance: cost(" + std::to_string(i) + ", " +
                                     std::to_string(j) + ") is not finite");
       }
-      if (c != costs[static_cast<size_t>(j) * n + i] && i != j) inst.symmetric_ = false;
     }
   }
+  inst.symmetric_ = IsSymmetric(n, costs);
   inst.matrix_ = std::move(costs);
   return inst;
 }

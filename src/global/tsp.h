@@ -29,6 +29,8 @@ class TspInstance {
   bool has_points() const { return !points_.empty(); }
   bool rounds_to_int() const { return round_; }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
+  /// The cost matrix of FromMatrix, row-major n x n (empty for points).
+  const std::vector<double>& matrix() const { return matrix_; }
 
   /// Cost of travelling from node i to node j (0 when i == j).
   double Cost(int i, int j) const {

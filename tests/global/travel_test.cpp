@@ -77,6 +77,31 @@ TEST(Travel, MatrixAgreesWithPairwiseDistances) {
   }
 }
 
+TEST(Travel, MatrixDoesNotDependOnTheThreadCount) {
+  // 300 points (rows enough for 4 threads), some behind the split, some pairs without a corner
+  // route (a fallback cap of 2 grid fields: which pairs get one depends on the order).
+  const Scene s = SplitRoom();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.4, 9.6);
+  TravelOptions one;
+  one.threads = 1;
+  one.max_grid_fields = 2;
+  const TravelGraph g1(s, UavLimits{}.radius_m, one);
+  std::vector<Vec3> pts;
+  while (pts.size() < 300) {
+    const Vec3 p(u(rng), u(rng), 1.0 + 0.5 * static_cast<double>(pts.size() % 3));
+    if (g1.IsFree(Xy(p))) pts.push_back(p);
+  }
+  const std::vector<double> m1 = g1.DistanceMatrix(pts);
+  for (int threads : {2, 3, 4}) {
+    TravelOptions o = one;
+    o.threads = threads;
+    const std::vector<double> m = TravelGraph(s, UavLimits{}.radius_m, o).DistanceMatrix(pts);
+    ASSERT_EQ(m.size(), m1.size());
+    for (size_t k = 0; k < m.size(); ++k) ASSERT_EQ(m[k], m1[k]) << threads << " threads, " << k;
+  }
+}
+
 TEST(Travel, ClosedOffRegionIsUnreachable) {
   Scene s = test::RectRoom(10, 10);
   s.walls.push_back(test::OpenWall({{6, 0.05}, {6, 9.95}}));  // wall across the room
