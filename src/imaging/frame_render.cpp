@@ -121,20 +121,21 @@ double HashGaussian(uint64_t h) {
   return (a + b + c - 1.5) * 2.0;
 }
 
-// Shades one pixel's hit: reflectance, light, cracks; writes R, G, B.
 // Light reaching a surface at `range` m with cosine of incidence cos_inc, fraction of full scale.
 double Light(const FrameRenderOptions& o, double range, double cos_inc) {
   return o.ambient + o.light_gain * cos_inc * std::pow(o.light_ref_m / std::max(range, 0.05), 2);
 }
 
-void ShadePixel(const RenderWorld& world, const FrameRenderOptions& o, const CameraPose& pose,
-                const Vec3& d, double fx, double exposure, const SurfaceHit& hit, uint64_t noise,
-                LatticeCache* cache, uint8_t* rgb) {
+// Shades one pixel's hit: reflectance, light, cracks; writes R, G, B and returns the share of
+// the pixel the face's cracks cover.
+double ShadePixel(const RenderWorld& world, const FrameRenderOptions& o, const CameraPose& pose,
+                  const Vec3& d, double fx, double exposure, const SurfaceHit& hit, uint64_t noise,
+                  LatticeCache* cache, uint8_t* rgb) {
   const Vec3 q = pose.p + hit.t * d;
   const double dn = d.norm();
   const double range = hit.t * dn;
   const double cos_inc = std::abs(hit.normal.dot(d)) / dn;
-  double refl = 0.0;
+  double refl = 0.0, coverage = 0.0;
   Vec3 tint(1.0, 0.97, 0.92);
   const int face = FaceOfSurface(hit.surface);
   if (face >= 0) {
@@ -143,8 +144,8 @@ void ShadePixel(const RenderWorld& world, const FrameRenderOptions& o, const Cam
     refl = Concrete(o, sz.x(), sz.y(), 1000 + 16 * face, cache);
     const auto& cracks = world.cracks(face);
     if (!cracks.empty()) {
-      refl *=
-          1.0 - o.crack_darkness * CrackCoverage(cracks, world.crack_grid(face), sz, range / fx);
+      coverage = CrackCoverage(cracks, world.crack_grid(face), sz, range / fx);
+      refl *= 1.0 - o.crack_darkness * coverage;
     }
   } else if (hit.surface == kSurfaceFloor || hit.surface == kSurfaceCeiling) {
     refl =
@@ -161,6 +162,7 @@ void ShadePixel(const RenderWorld& world, const FrameRenderOptions& o, const Cam
     // Rounded to the nearest level (halves up), clamped to [0, 255].
     rgb[c] = static_cast<uint8_t>(std::clamp(grey * tint[c], 0.0, 255.0) + 0.5);
   }
+  return coverage;
 }
 
 }  // namespace
@@ -212,6 +214,7 @@ Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPos
   fr.rgb.assign(3 * n, 0);
   fr.depth.assign(n, 0.0f);
   fr.surface.assign(n, kSurfaceNone);
+  fr.crack_coverage.assign(n, 0.0f);
   const bool level = std::abs(pose.pitch) < 1e-12;
   const uint64_t stream = Mix(options.seed ^ Mix(static_cast<uint64_t>(index)));
   const Eigen::Matrix3d r = OpticalToWorldRotation(pose);
@@ -238,8 +241,8 @@ Frame RenderFrame(const RenderWorld& world, const Intrinsics& k, const CameraPos
       if (hit.surface == kSurfaceNone) continue;
       fr.depth[px] = static_cast<float>(hit.t);
       fr.surface[px] = hit.surface;
-      ShadePixel(world, options, pose, d, k.fx, exposure, hit, Mix(stream ^ px), &cache,
-                 &fr.rgb[3 * px]);
+      fr.crack_coverage[px] = static_cast<float>(ShadePixel(
+          world, options, pose, d, k.fx, exposure, hit, Mix(stream ^ px), &cache, &fr.rgb[3 * px]));
     }
   }
   return fr;

@@ -2,7 +2,8 @@
 // walls, boxes, floor and ceiling; a procedural concrete texture; light carried by the UAV
 // (falling off with the square of the range and the cosine of incidence); cracks drawn at their
 // true width with the exact coverage of each pixel (anti-aliased below a pixel); sensor noise.
-// Each frame carries its depth and surface-id images.
+// Each frame carries its depth and surface-id images and the true cracks' coverage of each
+// pixel (the truth of a per-pixel detector).
 #pragma once
 
 #include <cstdint>
@@ -45,6 +46,7 @@ struct Frame {
   std::vector<uint8_t> rgb;       ///< colour, 3 bytes per pixel (R, G, B)
   std::vector<float> depth;       ///< depth along the optical axis, m; 0 = no return
   std::vector<uint16_t> surface;  ///< surface id per pixel (render_world.h)
+  std::vector<float> crack_coverage;  ///< share of each pixel the true cracks cover, [0, 1]
 };
 
 /// Renders the frame seen from `pose` (noise stream `index`).
