@@ -105,6 +105,14 @@ asip_layer(sim asip_local)
 asip_layer(eval asip_sim asip_formats)
 asip_layer(inspect asip_eval asip_imaging ${OpenCV_LIBS})
 target_link_libraries(asip_inspect PRIVATE Open3D::Open3D)
+# OpenCV's DNN module (libopencv-dnn-dev) runs the learned crack detector's ONNX model; linked
+# into asip_inspect alone. The model committed in models/ is its default (learned_detector.h).
+if(NOT TARGET opencv_dnn)
+  message(FATAL_ERROR "OpenCV's dnn module is missing: install libopencv-dnn-dev (scripts/install-deps)")
+endif()
+target_link_libraries(asip_inspect PRIVATE opencv_dnn)
+target_compile_definitions(asip_inspect
+                           PRIVATE ASIP_SOURCE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/models/crack-seg.onnx")
 asip_layer(config asip_global asip_sim asip_formats)
 asip_layer(render asip_eval asip_formats asip_inspect PkgConfig::CAIRO)
 asip_layer(harness asip_eval asip_global asip_render asip_config asip_inspect)

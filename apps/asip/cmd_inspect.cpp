@@ -15,14 +15,34 @@
 #include "render/viewer_inspection.h"
 
 namespace asip::cli {
+namespace {
+
+void AddDetectorFlags(CLI::App* cmd, std::string* detector, std::string* model) {
+  cmd->add_option("--detector", *detector,
+                  "Crack detector: classical, learned (the ONNX model) or both (their union); "
+                  "overrides the config's detector.detector")
+      ->check(CLI::IsMember({"classical", "learned", "both"}));
+  cmd->add_option("--model", *model,
+                  "ONNX model of the learned detector (default: models/crack-seg.onnx); "
+                  "overrides detector.model");
+}
+
+void ApplyDetectorFlags(const CLI::App& cmd, const std::string& detector, const std::string& model,
+                        DetectorOptions* o) {
+  if (cmd.count("--detector") > 0) o->detector = detector;
+  if (cmd.count("--model") > 0) o->model = model;
+}
+
+}  // namespace
 
 void AddInspect(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "inspect", "Render the camera's frames along a run, detect cracks, fuse them into defects");
   struct Args {
-    std::string scene, run, out, config;
+    std::string scene, run, out, config, detector, model;
     int sample_every = 0;
-    bool no_images = false, no_reconstruction = false, no_viewer = false, quiet = false;
+    bool truth_masks = false, no_images = false, no_reconstruction = false, no_viewer = false,
+         quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENE", a->scene, "Scene file (asip-scene/1), its defects are the truth")
@@ -38,7 +58,11 @@ void AddInspect(CLI::App& app) {
   cmd->add_option("--sample-every", a->sample_every,
                   "Also a frame at every N-th camera sample (0: the visited viewpoints only)")
       ->check(CLI::NonNegativeNumber);
+  AddDetectorFlags(cmd, &a->detector, &a->model);
   cmd->add_flag("--no-images", a->no_images, "Do not write the frames' PNGs");
+  cmd->add_flag("--truth-masks", a->truth_masks,
+                "Also write frame_NNNN_truth.png: the true cracks' coverage of each pixel "
+                "(255 x share), the training data of a learned detector");
   cmd->add_flag("--no-reconstruction", a->no_reconstruction,
                 "No LiDAR reconstruction (cloud.ply, mesh.ply) and no score of it");
   cmd->add_flag("--no-viewer", a->no_viewer,
@@ -55,6 +79,8 @@ void AddInspect(CLI::App& app) {
     InspectOptions o = LoadInspectOptions(a->config);
     if (cmd->count("--sample-every") > 0) o.sample_every = a->sample_every;
     if (a->no_images) o.write_images = false;
+    if (a->truth_masks) o.truth_masks = true;
+    ApplyDetectorFlags(*cmd, a->detector, a->model, &o.detector);
     if (a->no_reconstruction) o.reconstruction.enabled = false;
     std::unique_ptr<ProgressBar> bar;
     const InspectionResult r = RunInspection(
@@ -83,14 +109,16 @@ void AddDetect(CLI::App& app) {
       "detect", "Detect cracks in photographs: a mask PNG and the polylines (JSON) per image");
   struct Args {
     std::vector<std::string> images;
-    std::string out, config;
+    std::string out, config, detector, model;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("IMAGE", a->images, "Images (PNG, JPEG, ...)")->required();
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--config", a->config, "JSON inspection options (its detector section is used)");
-  cmd->callback([a] {
-    const InspectOptions o = LoadInspectOptions(a->config);
+  AddDetectorFlags(cmd, &a->detector, &a->model);
+  cmd->callback([a, cmd] {
+    InspectOptions o = LoadInspectOptions(a->config);
+    ApplyDetectorFlags(*cmd, a->detector, a->model, &o.detector);
     const std::vector<int> found = DetectPhotos(a->images, a->out, o.detector);
     for (size_t i = 0; i < found.size(); ++i) {
       std::cout << fmt::format("{}: {} cracks -> {}/{}\n", a->images[i], found[i], a->out,

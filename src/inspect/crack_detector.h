@@ -2,11 +2,14 @@
 // surface region, a morphological black-hat picks dark structures narrower than its kernel,
 // their contrast relative to the surrounding brightness is thresholded with hysteresis at a
 // level that adapts to the image's noise, connected components are kept by their skeleton
-// length and elongation, and each skeleton becomes polylines. The `detector` choice is the
-// seam where other detectors plug in beside the classical one.
+// length and elongation, and each skeleton becomes polylines. The learned detector
+// (learned_detector.h) gives a crack probability per pixel instead, thresholded; `both` takes
+// the union of the two masks. Every detector's mask goes through the same tracing
+// (crack_trace.h).
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
@@ -17,7 +20,14 @@ namespace asip {
 
 /// Every parameter of the detector, with its unit.
 struct DetectorOptions {
-  std::string detector = "classical";  ///< detector used: classical
+  std::string detector = "classical";  ///< detector used: classical | learned | both (union)
+  std::string model;                   ///< ONNX model of learned and both (empty: the default,
+                                       ///< DefaultModelPath in learned_detector.h)
+  double probability_threshold = 0.5;  ///< a pixel is a learned crack candidate from this
+                                       ///< probability on, (0, 1)
+  int tile_px = 736;                   ///< longest side of the model's input tiles, px, a
+                                       ///< multiple of 32 in [32, 4096]
+  int tile_overlap_px = 16;            ///< tiles overlap by at least twice this, px, [0, tile/4]
   double blur_sigma_px = 0.8;          ///< Gaussian smoothing before the filter, px (0: none)
   int blackhat_kernel_px = 15;         ///< black-hat kernel (ellipse) diameter, px, odd, 3..99
   double strong_contrast = 0.10;       ///< relative darkening that seeds a crack, (0, 1)
@@ -58,10 +68,34 @@ struct DetectionResult {
   int width = 0, height = 0;
   std::vector<uint8_t> mask;
   std::vector<CrackDetection> cracks;
+  double model_ms = 0.0;  ///< the learned model's inference over the tiles, wall clock, ms
 };
 
-/// Detects cracks in a grey image (row-major, width x height). `regions` labels each pixel's
-/// surface region (0: not searched; empty: the whole frame is one region, label 1).
+class LearnedModel;
+
+/// A detector set up once (the learned model loaded and checked) for many images.
+class CrackDetector {
+ public:
+  /// Checks the options; for learned and both loads the model (throws InputError "MODEL: what
+  /// is wrong").
+  explicit CrackDetector(const DetectorOptions& options);
+  ~CrackDetector();
+  CrackDetector(const CrackDetector&) = delete;
+  CrackDetector& operator=(const CrackDetector&) = delete;
+
+  /// Detects cracks in a grey image (row-major, width x height). `regions` labels each pixel's
+  /// surface region (0: not searched; empty: the whole frame is one region, label 1).
+  DetectionResult Detect(const std::vector<uint8_t>& grey, int width, int height,
+                         const std::vector<int>& regions);
+
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  DetectorOptions options_;
+  std::unique_ptr<LearnedModel> model_;
+};
+
+/// CrackDetector(options).Detect(grey, width, height, regions): for one image.
 DetectionResult DetectCracks(const std::vector<uint8_t>& grey, int width, int height,
                              const std::vector<int>& regions, const DetectorOptions& options);
 

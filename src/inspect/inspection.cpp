@@ -159,6 +159,16 @@ void CheckRunInScene(const Scene& scene, const Run& run, const std::string& run_
   }
 }
 
+std::string FrameTruthName(int index) { return fmt::format("frame_{:04d}_truth.png", index); }
+
+std::vector<uint8_t> TruthMaskOf(const Frame& frame) {
+  std::vector<uint8_t> m(frame.crack_coverage.size());
+  for (size_t i = 0; i < m.size(); ++i) {
+    m[i] = static_cast<uint8_t>(255.0f * std::clamp(frame.crack_coverage[i], 0.0f, 1.0f) + 0.5f);
+  }
+  return m;
+}
+
 std::vector<uint8_t> GreyOf(const std::vector<uint8_t>& rgb) {
   std::vector<uint8_t> g(rgb.size() / 3);
   for (size_t i = 0; i < g.size(); ++i) {
@@ -171,8 +181,8 @@ std::vector<uint8_t> GreyOf(const std::vector<uint8_t>& rgb) {
 InspectionResult RunInspection(const Scene& scene, const Run& run, const InspectOptions& o,
                                const std::string& out_dir, const InspectProgress& progress,
                                const std::string& scene_name, const std::string& run_name) {
-  CheckDetectorOptions(o.detector);
   CheckReconstructionOptions(o.reconstruction);
+  CrackDetector detector(o.detector);
   const EvalOptions eo = EvalOptionsFromSettings(run.settings);
   const Intrinsics k = IntrinsicsOf(eo.camera);
   const RenderWorld world(scene);
@@ -196,7 +206,8 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
     t0 = std::chrono::steady_clock::now();
     const std::vector<int> regions = FaceRegions(
         faces, k, cap.pose, f.depth, o.fusion.region_tolerance_m, eo.camera.range_max_m);
-    const DetectionResult det = DetectCracks(GreyOf(f.rgb), k.width, k.height, regions, o.detector);
+    const DetectionResult det = detector.Detect(GreyOf(f.rgb), k.width, k.height, regions);
+    res.model_ms.push_back(det.model_ms);
     const std::vector<FrameCrack> fc = LiftCracks(det, f.depth, k, cap.pose, faces, f.index);
     lifted.insert(lifted.end(), fc.begin(), fc.end());
     res.detect_ms.push_back(Millis(t0));
@@ -208,6 +219,11 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
     }
     nlohmann::ordered_json fj = FrameToJson(f);
     fj["mask"] = FrameMaskName(f.index);
+    if (!out_dir.empty() && o.truth_masks) {
+      WriteFileAtomic((std::filesystem::path(out_dir) / FrameTruthName(f.index)).string(),
+                      EncodePng(TruthMaskOf(f).data(), k.width, k.height, 1, 8));
+      fj["truth"] = FrameTruthName(f.index);
+    }
     fj["cracks"] = fc.size();
     frames_json.push_back(fj);
     if (progress) progress(static_cast<int>(i + 1), static_cast<int>(res.captures.size()));
@@ -263,6 +279,7 @@ nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const Inspect
   for (const auto& [name, ms] : r.reconstruction.stage_ms) stages[name] = ms;
   j["timing_ms"] = {{"render_median", MedianOf(r.render_ms)},
                     {"detect_median", MedianOf(r.detect_ms)},
+                    {"model_median", MedianOf(r.model_ms)},
                     {"reconstruction", r.reconstruction_ms},
                     {"reconstruction_stages", stages}};
   return j;

@@ -21,6 +21,7 @@ struct InspectOptions {
   bool visits = true;        ///< a frame at each visited viewpoint (its time, position and yaw)
   int sample_every = 0;      ///< also every N-th camera sample of the trajectory (0: none)
   bool write_images = true;  ///< write each frame's PNGs (colour, depth, surface id)
+  bool truth_masks = false;  ///< also write each frame's true crack coverage (TruthMaskOf)
   FrameRenderOptions render;
   DetectorOptions detector;
   FusionOptions fusion;
@@ -59,7 +60,8 @@ struct InspectionResult {
   std::vector<Defect> defects;
   InspectionScore score;
   std::vector<double> render_ms, detect_ms;  ///< per frame, wall clock
-  Reconstruction reconstruction;             ///< empty when options.reconstruction.enabled is off
+  std::vector<double> model_ms;   ///< per frame, the learned model's share of detect_ms (0: none)
+  Reconstruction reconstruction;  ///< empty when options.reconstruction.enabled is off
   ReconstructionScore reconstruction_score;
   double reconstruction_ms = 0.0;  ///< LiDAR, cleaning, meshing, colouring, wall clock
 };
@@ -81,6 +83,11 @@ InspectionResult RunInspection(const Scene& scene, const Run& run, const Inspect
 nlohmann::ordered_json InspectionToJson(const InspectionResult& r, const InspectOptions& o);
 /// Median of the values (0 for none).
 double MedianOf(std::vector<double> v);
+
+/// File name of frame i's truth mask: frame_NNNN_truth.png.
+std::string FrameTruthName(int index);
+/// The true cracks' coverage of each pixel of a frame as 8-bit grey: round(255 x coverage).
+std::vector<uint8_t> TruthMaskOf(const Frame& frame);
 
 /// Grey levels of an RGB image (ITU-R BT.601 weights).
 std::vector<uint8_t> GreyOf(const std::vector<uint8_t>& rgb);

@@ -42,7 +42,7 @@ nlohmann::ordered_json DetectionToJson(const DetectionResult& r, const std::stri
 
 std::vector<int> DetectPhotos(const std::vector<std::string>& images, const std::string& out_dir,
                               const DetectorOptions& o) {
-  CheckDetectorOptions(o);
+  CrackDetector detector(o);
   std::vector<cv::Mat> grey;
   std::set<std::string> stems;
   for (const std::string& path : images) {
@@ -64,7 +64,7 @@ std::vector<int> DetectPhotos(const std::vector<std::string>& images, const std:
   for (size_t i = 0; i < images.size(); ++i) {
     const cv::Mat& m = grey[i];
     const std::vector<uint8_t> pixels(m.data, m.data + m.total());
-    const DetectionResult r = DetectCracks(pixels, m.cols, m.rows, {}, o);
+    const DetectionResult r = detector.Detect(pixels, m.cols, m.rows, {});
     WriteFileAtomic((d / MaskNameOf(images[i])).string(),
                     EncodePng(r.mask.data(), r.width, r.height, 1, 8));
     WriteFileAtomic((d / CracksNameOf(images[i])).string(),

@@ -22,7 +22,8 @@ nlohmann::ordered_json DetectionToJson(const DetectionResult& r, const std::stri
 
 /// Reads every image (any format OpenCV reads, converted to grey) before writing anything, then
 /// detects and writes mask and JSON per image into out_dir. Throws InputError "IMAGE: cannot
-/// be read as an image" for an unreadable file and for two images of the same file name.
+/// be read as an image" for an unreadable file and for two images of the same file name, and
+/// the learned model's errors (learned_detector.h), before anything is written.
 /// Returns the cracks found per image.
 std::vector<int> DetectPhotos(const std::vector<std::string>& images, const std::string& out_dir,
                               const DetectorOptions& options);

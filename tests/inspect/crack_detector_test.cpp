@@ -132,9 +132,9 @@ TEST(CrackDetector, SkeletonPolylinesOfABranch) {
 
 TEST(CrackDetector, RefusesBadOptions) {
   DetectorOptions o;
-  o.detector = "learned";
+  o.detector = "deep";
   EXPECT_EQ(test::ErrorText<std::runtime_error>([&] { CheckDetectorOptions(o); }),
-            "detector: unknown detector 'learned' (one of: classical)");
+            "detector: unknown detector 'deep' (one of: classical, learned, both)");
   EXPECT_EQ(test::ErrorText<std::runtime_error>([&] {
               DetectorOptionsFromJson(nlohmann::json{{"blackhat_kernel_px", 14}});
             }),
