@@ -1,12 +1,16 @@
 // The inspection product's per-frame kernels on a generated config-5 scene with 10 cracks:
-// rendering one 1280 x 720 frame (goal: at most 100 ms on one core), its face regions, and the
-// classical crack detector on it.
+// rendering one 1280 x 720 frame (goal: at most 100 ms on one core), its face regions, the
+// classical crack detector on it, and the learned one (the committed model; goal: its inference
+// at most 150 ms per frame on one core: OpenCV's threads are off).
 #include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
 
 #include "imaging/frame_render.h"
 #include "inspect/crack_detector.h"
 #include "inspect/face_regions.h"
 #include "inspect/inspection.h"
+#include "inspect/learned_detector.h"
 #include "world/defects.h"
 #include "world/generator.h"
 
@@ -77,6 +81,44 @@ void BM_DetectCracks(benchmark::State& state) {
   state.counters["cracks"] = static_cast<double>(cracks);
 }
 BENCHMARK(BM_DetectCracks)->Unit(benchmark::kMillisecond);
+
+// The learned model's probabilities over every tile of the frame (none skipped).
+void BM_LearnedModel(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const World& w = TheWorld();
+  const Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
+  const std::vector<uint8_t> grey = GreyOf(f.rgb);
+  const DetectorOptions o;
+  LearnedModel model(DefaultModelPath(), o.tile_px, o.tile_overlap_px);
+  const cv::Mat all(w.k.height, w.k.width, CV_8U, cv::Scalar(255));
+  model.Probabilities(grey, w.k.width, w.k.height, all);  // the network's buffers, once
+  for (auto _ : state) {
+    cv::Mat p = model.Probabilities(grey, w.k.width, w.k.height, all);
+    benchmark::DoNotOptimize(p.data);
+  }
+}
+BENCHMARK(BM_LearnedModel)->Unit(benchmark::kMillisecond)->Repetitions(5);
+
+// The whole learned detector (regions given): model, threshold, tracing.
+void BM_DetectCracksLearned(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const World& w = TheWorld();
+  const Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
+  const std::vector<int> regions = FaceRegions(w.faces, w.k, w.pose, f.depth, 0.05, 4.0);
+  const std::vector<uint8_t> grey = GreyOf(f.rgb);
+  DetectorOptions o;
+  o.detector = "learned";
+  CrackDetector detector(o);
+  detector.Detect(grey, w.k.width, w.k.height, regions);
+  size_t cracks = 0;
+  for (auto _ : state) {
+    DetectionResult d = detector.Detect(grey, w.k.width, w.k.height, regions);
+    cracks = d.cracks.size();
+    benchmark::DoNotOptimize(d.mask.data());
+  }
+  state.counters["cracks"] = static_cast<double>(cracks);
+}
+BENCHMARK(BM_DetectCracksLearned)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace asip

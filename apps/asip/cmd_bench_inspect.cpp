@@ -40,6 +40,11 @@ void AddBenchInspect(CLI::App& bench) {
                   "Also a frame at every N-th camera sample (0: visited viewpoints only)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--detector", a->o.detectors,
+                  "Detectors compared on the same flights and frames, comma-separated "
+                  "(classical, learned, both); default: the inspect config's detector")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"classical", "learned", "both"}));
   cmd->add_option("--config", a->config, "JSON planning options (camera, standoff, ...)");
   cmd->add_option("--sim-config", a->sim_config, "JSON simulator options");
   cmd->add_option("--inspect-config", a->inspect_config,
