@@ -2,7 +2,6 @@
 #include "inspect/learned_detector.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
