@@ -7,6 +7,7 @@
 #include <map>
 #include <queue>
 #include <thread>
+#include <type_traits>
 
 #include "geometry/polygon.h"
 #include "world/solids.h"
@@ -21,6 +22,25 @@ constexpr double kNeedsGrid = -1.0;
 // at least this many rows (fewer rows: fewer threads, a small matrix on one).
 constexpr int64_t kMaxMatrixWorkers = 8;
 constexpr int kRowsPerWorker = 64;
+
+// Calls f(i, worker) for every row i in [0, n) on `workers` threads: worker t takes rows t,
+// t + workers, ... (f(i) when it takes the row alone).
+template <typename F>
+void ForRows(int n, int workers, F&& f) {
+  const auto work = [&](int t) {
+    for (int i = t; i < n; i += workers) {
+      if constexpr (std::is_invocable_v<F, int, int>) {
+        f(i, t);
+      } else {
+        f(i);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+}
 
 FreeGridOptions GridOptions(const TravelOptions& o, double uav_radius_m) {
   FreeGridOptions g;
@@ -338,15 +358,33 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     for (int j = i + 1; j < n; ++j) need[static_cast<size_t>(uid[i]) * u + uid[j]] = 1;
   }
   const std::vector<double> h = HorizontalMatrix(uxy, need);
-  std::vector<double> out(static_cast<size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      const double hij = h[static_cast<size_t>(uid[i]) * u + uid[j]];
-      const double d = hij == kInf ? kInf : std::hypot(hij, pts[j].z() - pts[i].z());
-      out[static_cast<size_t>(i) * n + j] = out[static_cast<size_t>(j) * n + i] = d;
-    }
+  // Pair (i, j) takes the horizontal travel from the lower index's side: for row i, row uid[i]
+  // of h after i and row uid[i] of its transpose before i, both read along rows.
+  std::vector<double> ht(h.size());
+  for (int a = 0; a < u; ++a) {
+    for (int b = 0; b < u; ++b)
+      ht[static_cast<size_t>(b) * u + a] = h[static_cast<size_t>(a) * u + b];
   }
+  std::vector<double> out(static_cast<size_t>(n) * n, 0.0);
+  ForRows(n, MatrixWorkers(n), [&](int i) {
+    const double* after = &h[static_cast<size_t>(uid[i]) * u];
+    const double* before = &ht[static_cast<size_t>(uid[i]) * u];
+    double* row = &out[static_cast<size_t>(i) * n];
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double hij = j > i ? after[uid[j]] : before[uid[j]];
+      row[j] = hij == kInf ? kInf : std::hypot(hij, pts[j].z() - pts[i].z());
+    }
+  });
   return out;
+}
+
+int TravelGraph::MatrixWorkers(int rows) const {
+  const int64_t threads = std::max<int64_t>(
+      1, options_.threads > 0
+             ? options_.threads
+             : std::min<int64_t>(std::thread::hardware_concurrency(), kMaxMatrixWorkers));
+  return static_cast<int>(std::clamp<int64_t>(std::max(1, rows / kRowsPerWorker), 1, threads));
 }
 
 std::vector<double> TravelGraph::HorizontalMatrix(const std::vector<Vec2>& pts,
@@ -358,24 +396,13 @@ std::vector<double> TravelGraph::HorizontalMatrix(const std::vector<Vec2>& pts,
     if (rows.free[i]) rows.vis[i] = VisibleNodes(pts[i]);
   }
   std::vector<double> out(static_cast<size_t>(n) * n, kInf);
-  // The rows are independent: worker t takes rows t, t + T, ... with buffers of its own.
-  const int64_t threads = std::max<int64_t>(
-      1, options_.threads > 0
-             ? options_.threads
-             : std::min<int64_t>(std::thread::hardware_concurrency(), kMaxMatrixWorkers));
-  const int workers =
-      static_cast<int>(std::clamp<int64_t>(std::max(1, n / kRowsPerWorker), 1, threads));
-  const auto work = [&](int first) {
-    std::vector<double> di(num_nodes(), kInf);
-    std::vector<int> touched;
-    for (int i = first; i < n; i += workers) {
-      RowDistances(rows, i, &di, &touched, &out[static_cast<size_t>(i) * n]);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < workers; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  // The rows are independent; each thread has buffers of its own.
+  const int workers = MatrixWorkers(n);
+  std::vector<std::vector<double>> di(workers, std::vector<double>(num_nodes(), kInf));
+  std::vector<std::vector<int>> touched(workers);
+  ForRows(n, workers, [&](int i, int worker) {
+    RowDistances(rows, i, &di[worker], &touched[worker], &out[static_cast<size_t>(i) * n]);
+  });
   // Pairs without a corner route take the grid's distance, in row order as one pass would (the
   // fields are capped at max_grid_fields: the order decides which pairs get one).
   std::map<int, std::vector<double>> fields;

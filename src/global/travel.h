@@ -78,6 +78,9 @@ class TravelGraph {
   /// threads; the result does not depend on their number.
   std::vector<double> HorizontalMatrix(const std::vector<Vec2>& pts,
                                        const std::vector<char>& need) const;
+  /// Threads for a matrix of `rows` rows: TravelOptions::threads (0: the hardware's, at most
+  /// 8), each with at least 64 rows.
+  int MatrixWorkers(int rows) const;
   /// What every row of HorizontalMatrix reads: the points, the pairs needed, whether each
   /// point is free, and the corners each sees.
   struct MatrixRows {
