@@ -21,9 +21,18 @@ inline double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle to [-pi, pi].
 inline double WrapAngle(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
-  return a - kPi;
+  constexpr double kTwoPi = 2.0 * kPi;
+  double x = a + kPi;
+  // fmod's result is exact, so the two common cases skip it for the same bits: x already in
+  // [0, 2 pi), or in [2 pi, 4 pi) where x - 2 pi is exact (Sterbenz).
+  if (x >= 0.0 && x < kTwoPi) {
+  } else if (x >= kTwoPi && x < 2.0 * kTwoPi) {
+    x -= kTwoPi;
+  } else {
+    x = std::fmod(x, kTwoPi);
+    if (x < 0) x += kTwoPi;
+  }
+  return x - kPi;
 }
 
 /// z component of the 2D cross product a x b.
