@@ -82,14 +82,15 @@ void BM_DetectCracks(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectCracks)->Unit(benchmark::kMillisecond);
 
-// The learned model's probabilities over every tile of the frame (none skipped).
+// The learned model's probabilities over every tile of the frame (none skipped), tiles of at
+// most the argument a side (px).
 void BM_LearnedModel(benchmark::State& state) {
   cv::setNumThreads(1);
   const World& w = TheWorld();
   const Frame f = RenderFrame(w.render, w.k, w.pose, FrameRenderOptions{}, 0);
   const std::vector<uint8_t> grey = GreyOf(f.rgb);
   const DetectorOptions o;
-  LearnedModel model(DefaultModelPath(), o.tile_px, o.tile_overlap_px);
+  LearnedModel model(DefaultModelPath(), static_cast<int>(state.range(0)), o.tile_overlap_px);
   const cv::Mat all(w.k.height, w.k.width, CV_8U, cv::Scalar(255));
   model.Probabilities(grey, w.k.width, w.k.height, all);  // the network's buffers, once
   for (auto _ : state) {
@@ -97,7 +98,7 @@ void BM_LearnedModel(benchmark::State& state) {
     benchmark::DoNotOptimize(p.data);
   }
 }
-BENCHMARK(BM_LearnedModel)->Unit(benchmark::kMillisecond)->Repetitions(5);
+BENCHMARK(BM_LearnedModel)->Arg(736)->Arg(1280)->Unit(benchmark::kMillisecond)->Repetitions(5);
 
 // The whole learned detector (regions given): model, threshold, tracing.
 void BM_DetectCracksLearned(benchmark::State& state) {

@@ -2,6 +2,7 @@
 // obstacles, a table on stdout, the SPEC section 7 JSON, progress on stderr.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -56,21 +57,25 @@ void Run(const MissionArgs& a, bool soak) {
   }
   o.sim = LoadSimOptions(a.sim_config);  // each mission's noise seed (soak: noise, window) is drawn
   if (!a.executions.empty()) o.executions = ParseExecutionList(a.executions);
+  // A scene flown in several execution modes is one mission per mode.
   const size_t total = o.missions > 0 ? static_cast<size_t>(o.missions)
-                                      : o.configs.size() * static_cast<size_t>(o.instances);
+                                      : o.configs.size() * static_cast<size_t>(o.instances) *
+                                            std::max<size_t>(1, o.executions.size());
   ProgressBar bar(soak ? "bench soak" : "bench missions", total, a.quiet);
-  const MissionBenchReport report = RunMissionBench(o, [&bar](int done, int,
-                                                              const MissionSample& s) {
-    const std::string battery =
-        s.battery ? fmt::format(", {} sorties (longest {:.1f} s), {} early returns, {} deaths",
-                                s.sorties, s.max_sortie_s, s.early_returns, s.battery_deaths)
-                  : "";
-    bar.Update(static_cast<size_t>(done),
-               fmt::format("config {} seed {}: {} collisions, {} unreachable, coverage "
-                           "{:.2f} %{}{}{}",
-                           s.config, s.scene_seed, s.collisions, s.unreachable, 100 * s.coverage,
-                           battery, s.hang ? ", HANG" : "", s.crashed ? ", CRASH" : ""));
-  });
+  const bool modes = o.executions.size() > 1;
+  const MissionBenchReport report =
+      RunMissionBench(o, [&bar, modes](int done, int, const MissionSample& s) {
+        const std::string battery =
+            s.battery ? fmt::format(", {} sorties (longest {:.1f} s), {} early returns, {} deaths",
+                                    s.sorties, s.max_sortie_s, s.early_returns, s.battery_deaths)
+                      : "";
+        bar.Update(static_cast<size_t>(done),
+                   fmt::format("config {} seed {}{}: {} collisions, {} unreachable, coverage "
+                               "{:.2f} %{}{}{}",
+                               s.config, s.scene_seed, modes ? " " + ToString(s.execution) : "",
+                               s.collisions, s.unreachable, 100 * s.coverage, battery,
+                               s.hang ? ", HANG" : "", s.crashed ? ", CRASH" : ""));
+      });
   bar.Finish();
   if (soak) {
     PrintSoakTable(report, std::cout);
