@@ -25,8 +25,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Bin of a viewpoint's position along its segment when ranking viewpoints into columns, m.
 constexpr double kColumnBin_m = 0.05;
-// ILS rounds of the global TSP per node when tsp_iterations is automatic (< 0).
+// ILS rounds of the global TSP when tsp_iterations is automatic (< 0): this many per node, at
+// most kTspMaxAutoRounds. The cap bounds the time of plans of thousands of viewpoints (a GSD
+// plan): halving the rounds of a 5,900-viewpoint plan from 117,000 lengthens its tour by under
+// 0.2 % and saves about 0.3 s of its 2.
 constexpr int kTspRoundsPerNode = 20;
+constexpr int64_t kTspMaxAutoRounds = 60'000;
 
 // Column index of each viewpoint along its segment: the rank of its distinct position.
 std::vector<int> ColumnIndices(const std::vector<Candidate>& vps,
@@ -157,9 +161,11 @@ TspOptions GlobalTspOptions(const AsipOptions& o, int n) {
   topt.start_node = 0;
   topt.seed = o.seed;
   topt.time_limit_s = o.tsp_time_limit_s;
-  topt.max_iterations = o.tsp_iterations >= 0
-                            ? o.tsp_iterations
-                            : std::max<int64_t>(o.tsp_min_iterations, kTspRoundsPerNode * n);
+  topt.max_iterations =
+      o.tsp_iterations >= 0
+          ? o.tsp_iterations
+          : std::max<int64_t>(o.tsp_min_iterations,
+                              std::min<int64_t>(int64_t{kTspRoundsPerNode} * n, kTspMaxAutoRounds));
   return topt;
 }
 
