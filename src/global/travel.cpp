@@ -358,22 +358,26 @@ std::vector<double> TravelGraph::DistanceMatrix(const std::vector<Vec3>& pts) co
     for (int j = i + 1; j < n; ++j) need[static_cast<size_t>(uid[i]) * u + uid[j]] = 1;
   }
   const std::vector<double> h = HorizontalMatrix(uxy, need);
-  // Pair (i, j) takes the horizontal travel from the lower index's side: for row i, row uid[i]
-  // of h after i and row uid[i] of its transpose before i, both read along rows.
-  std::vector<double> ht(h.size());
-  for (int a = 0; a < u; ++a) {
-    for (int b = 0; b < u; ++b)
-      ht[static_cast<size_t>(b) * u + a] = h[static_cast<size_t>(a) * u + b];
-  }
+  // Each pair once, from the lower index's side (row i, j > i), then mirrored: the lower
+  // triangle is copied tile by tile, so that both the reads and the writes stay in cache.
   std::vector<double> out(static_cast<size_t>(n) * n, 0.0);
-  ForRows(n, MatrixWorkers(n), [&](int i) {
-    const double* after = &h[static_cast<size_t>(uid[i]) * u];
-    const double* before = &ht[static_cast<size_t>(uid[i]) * u];
+  const int workers = MatrixWorkers(n);
+  ForRows(n, workers, [&](int i) {
+    const double* hi = &h[static_cast<size_t>(uid[i]) * u];
     double* row = &out[static_cast<size_t>(i) * n];
-    for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double hij = j > i ? after[uid[j]] : before[uid[j]];
+    for (int j = i + 1; j < n; ++j) {
+      const double hij = hi[uid[j]];
       row[j] = hij == kInf ? kInf : std::hypot(hij, pts[j].z() - pts[i].z());
+    }
+  });
+  constexpr int kTile = 64;
+  ForRows((n + kTile - 1) / kTile, workers, [&](int tile_row) {
+    const int i0 = tile_row * kTile, i1 = std::min(n, i0 + kTile);
+    for (int j0 = 0; j0 < i1; j0 += kTile) {
+      for (int i = i0; i < i1; ++i) {
+        for (int j = j0; j < std::min(i, j0 + kTile); ++j)
+          out[static_cast<size_t>(i) * n + j] = out[static_cast<size_t>(j) * n + i];
+      }
     }
   });
   return out;
