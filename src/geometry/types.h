@@ -25,10 +25,9 @@ inline double WrapAngle(double a) {
   double x = a + kPi;
   // fmod's result is exact, so the two common cases skip it for the same bits: x already in
   // [0, 2 pi), or in [2 pi, 4 pi) where x - 2 pi is exact (Sterbenz).
-  if (x >= 0.0 && x < kTwoPi) {
-  } else if (x >= kTwoPi && x < 2.0 * kTwoPi) {
+  if (x >= kTwoPi && x < 2.0 * kTwoPi) {
     x -= kTwoPi;
-  } else {
+  } else if (!(x >= 0.0 && x < kTwoPi)) {  // far out, or NaN
     x = std::fmod(x, kTwoPi);
     if (x < 0) x += kTwoPi;
   }
